@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(crowdwalk VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Safe navigation of a biped robot walking in a crowd (Bohorquez et al., Humanoids 2016)")
+
+option(CROWDWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CROWDWALK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CROWDWALK_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warnings for every target of this project (not exported to consumers).
+add_library(crowdwalk_warnings INTERFACE)
+target_compile_options(crowdwalk_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
+                       $<$<BOOL:${CROWDWALK_WARNINGS_AS_ERRORS}>:-Werror>)
+
+# The path to the read-only shared data (paper data, LexLS file, MPC sequence). Tests that
+# need it skip with a message when it is absent; nothing in the library depends on it.
+get_filename_component(_shared_default "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
+set(CROWDWALK_SHARED_DIR "${_shared_default}" CACHE PATH "Folder holding the shared data (data/lexls, data/mpc-sequence)")
+
+# One library target per module; dependencies run one way:
+#   core <- lexls <- walking <- strategies <- sim <- eval <- apps;  crowd <- core only.
+include(cmake/module.cmake)
+add_subdirectory(src/core)
+add_subdirectory(src/lexls)
+add_subdirectory(src/walking)
+add_subdirectory(src/crowd)
+add_subdirectory(src/strategies)
+add_subdirectory(src/sim)
+add_subdirectory(src/eval)
+add_subdirectory(apps/crowdwalk)
+
+if(CROWDWALK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CROWDWALK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(cmake/install.cmake)

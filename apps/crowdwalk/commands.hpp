@@ -1,0 +1,13 @@
+// Sub-commands of the crowdwalk program: each lives in its own cmd_<name>.cpp and registers
+// itself on the CLI11 application. Errors of user input are reported by main() as
+// "crowdwalk: error: <message>" with exit code 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace crowdwalk::app {
+
+/// `crowdwalk solve FILE [--json] [--repeat K]`: solve a hierarchy stored in LexLS format.
+void add_solve_command(CLI::App& app);
+
+}  // namespace crowdwalk::app

@@ -1,0 +1,26 @@
+// The crowdwalk command line: one sub-command per file (see commands.hpp).
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "crowdwalk/core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"crowdwalk: safe navigation of a biped robot walking in a crowd"};
+  app.require_subcommand(1);
+  crowdwalk::app::add_solve_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const crowdwalk::InvalidInput& e) {
+    std::fprintf(stderr, "crowdwalk: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "crowdwalk: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

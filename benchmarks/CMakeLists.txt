@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+# crowdwalk_add_benchmark(NAME SOURCES ... DEPENDS ...)
+function(crowdwalk_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPENDS} benchmark::benchmark crowdwalk_warnings)
+  target_compile_definitions(${name} PRIVATE CROWDWALK_SHARED_DIR="${CROWDWALK_SHARED_DIR}"
+                             CROWDWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()

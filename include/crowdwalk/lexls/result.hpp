@@ -1,0 +1,50 @@
+// What the lexicographic solver returns: x, per-level violations, the working set and Info.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "crowdwalk/core/types.hpp"
+
+namespace crowdwalk::lexls {
+
+/// Outcome of a solve (never an exception: bad input throws before solving starts).
+enum class Status : std::uint8_t {
+  kSolved,            ///< every level is at its lexicographic optimum (to tolerance)
+  kIterationLimit,    ///< stopped at the limit; x is the best iterate, levels above the current one are optimal
+  kNumericalFailure,  ///< a factorization broke down and could not be recovered; x is the best iterate
+};
+[[nodiscard]] std::string_view to_string(Status status);
+
+/// State of one row in the working set. The values are those of the LexLS file format.
+enum class RowState : std::int8_t {
+  kInactive = 0,  ///< strictly inside its bounds (v = 0), or not binding
+  kLower = 1,     ///< active at its lower bound (a·x − v = lower)
+  kUpper = 2,     ///< active at its upper bound (a·x − v = upper)
+  kEquality = 3,  ///< an equality row (lower = upper), always active
+};
+
+struct Info {
+  Status status = Status::kSolved;
+  Index iterations = 0;              ///< active-set changes (rows added or dropped), all levels
+  Index factorization_updates = 0;   ///< rank-one updates of the factors (Givens sweeps)
+  Index refactorizations = 0;        ///< factors recomputed from scratch
+  Index degenerate_steps = 0;        ///< steps of zero length
+  bool cycling_detected = false;     ///< Bland's rule was switched on to break a cycle
+  Index levels_with_freedom = 0;     ///< levels processed before no freedom was left
+  Index free_dimension = 0;          ///< dimension of the freedom left after the last level
+  double solve_time_us = 0.0;        ///< wall time of solve(), for reporting only
+};
+
+struct Result {
+  Vector x;                          ///< (n) solution
+  Vector violation;                  ///< (m) v_i = a_i·x − clamp(a_i·x, lower_i, upper_i)
+  Vector level_violation_sq;         ///< (P) ‖v_j‖² per level, level 0 first
+  std::vector<RowState> working_set; ///< (m) state of each row at the solution
+  Info info;
+
+  [[nodiscard]] bool is_success() const { return info.status == Status::kSolved; }
+};
+
+}  // namespace crowdwalk::lexls

@@ -1,0 +1,52 @@
+// Settings of the lexicographic least-squares solver: an aggregate with in-class defaults,
+// its fields listed once in visit().
+#pragma once
+
+#include "crowdwalk/core/types.hpp"
+
+namespace crowdwalk::lexls {
+
+struct Settings {
+  /// A row counts as satisfied when its violation |v_i| ≤ feasibility_tolerance · max(1, ‖a_i‖).
+  /// Also the tolerance of every ratio test.
+  double feasibility_tolerance = 1e-9;
+  /// A multiplier is of the wrong sign when below −dual_tolerance (scaled by the level's gradient).
+  double dual_tolerance = 1e-10;
+  /// A row is linearly dependent on the active ones when its component in the remaining free
+  /// space is below rank_tolerance · ‖a_i‖.
+  double rank_tolerance = 1e-10;
+  /// Tikhonov term ε²‖Δz‖² on each least-squares step in the free space, ε relative to the
+  /// largest row norm of the level: keeps the step defined on rank-deficient levels. Its bias on
+  /// a level's optimum is of order ε² relative. 0 disables it (rank deficiency inside a level is
+  /// then resolved by the basic solution of a pivoted factorization).
+  double step_regularization = 1e-12;
+  /// After the last level, spend the freedom that remains on min ‖x‖² (an implicit final
+  /// least-norm level that respects every inequality), so that x is unique.
+  bool least_norm = true;
+  /// Iteration limit: iteration_limit_per_row × (rows + variables) active-set changes.
+  Index iteration_limit_per_row = 20;
+  /// After this many consecutive steps of zero length, ties are broken by Bland's rule
+  /// (smallest row index) so that the active-set method cannot cycle.
+  Index degenerate_steps_before_bland = 8;
+  /// Every this many factorization updates, the factors are recomputed from scratch to bound
+  /// rounding drift.
+  Index refactorization_period = 200;
+
+  /// Calls f(name, field) for every field, in declaration order (drives files, CLI, printing).
+  template <class F>
+  void visit(F&& f) {
+    f("feasibility_tolerance", feasibility_tolerance);
+    f("dual_tolerance", dual_tolerance);
+    f("rank_tolerance", rank_tolerance);
+    f("step_regularization", step_regularization);
+    f("least_norm", least_norm);
+    f("iteration_limit_per_row", iteration_limit_per_row);
+    f("degenerate_steps_before_bland", degenerate_steps_before_bland);
+    f("refactorization_period", refactorization_period);
+  }
+
+  /// Throws crowdwalk::InvalidInput naming the field when a value is out of its range.
+  void validate() const;
+};
+
+}  // namespace crowdwalk::lexls

@@ -1,0 +1,64 @@
+// The lexicographic least-squares solver with inequality constraints (paper eq. 1-3).
+#pragma once
+
+#include <memory>
+#include <span>
+
+#include "crowdwalk/lexls/hierarchy.hpp"
+#include "crowdwalk/lexls/result.hpp"
+#include "crowdwalk/lexls/settings.hpp"
+
+namespace crowdwalk::lexls {
+
+/// A starting point for a solve: an x and, optionally, a working-set guess (one RowState per
+/// row, as in Result::working_set, e.g. the previous cycle's shifted by one sample).
+struct WarmStart {
+  Eigen::Ref<const Vector> x;            ///< (n) starting point
+  std::span<const RowState> working_set; ///< (m) guess, or empty
+};
+
+/// Solves lex min (‖v_1‖², …, ‖v_P‖²) s.t. lower ≤ A x − v ≤ upper, level by level: a primal
+/// active-set method in the null space of the active constraints, whose factorizations are
+/// updated (not recomputed) as rows enter and leave. See doc/solver.md.
+///
+/// The solver owns its workspace. It is sized by the constructor or resize() (which allocate);
+/// solve() does not allocate when the hierarchy fits the size (it grows the workspace, once,
+/// when it does not). One Solver per thread.
+class Solver {
+ public:
+  explicit Solver(Settings settings = {});
+  /// Sized for up to `max_variables` variables, `max_rows` rows and `max_levels` levels.
+  Solver(Index max_variables, Index max_rows, Index max_levels, Settings settings = {});
+  ~Solver();
+  Solver(Solver&&) noexcept;
+  Solver& operator=(Solver&&) noexcept;
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  /// Allocates the workspace for problems up to the given sizes.
+  void resize(Index max_variables, Index max_rows, Index max_levels);
+
+  /// Cold solve from x = 0 and an empty working set. Throws crowdwalk::InvalidInput when the
+  /// hierarchy is malformed (see Hierarchy::validate); never throws on a numerical difficulty.
+  /// The returned reference stays valid until the next solve or reset.
+  const Result& solve(const Hierarchy& hierarchy);
+  /// Warm-started solve. Throws crowdwalk::InvalidInput when warm.x or warm.working_set has
+  /// the wrong size or warm.x is not finite.
+  const Result& solve(const Hierarchy& hierarchy, const WarmStart& warm);
+
+  /// Forgets the last result; the next solve behaves exactly as on a fresh Solver.
+  void reset();
+
+  [[nodiscard]] const Settings& settings() const { return settings_; }
+  /// Replaces the settings (validated; throws crowdwalk::InvalidInput).
+  void set_settings(const Settings& settings);
+  [[nodiscard]] const Result& result() const { return result_; }
+
+ private:
+  struct Workspace;
+  Settings settings_;
+  std::unique_ptr<Workspace> work_;
+  Result result_;
+};
+
+}  // namespace crowdwalk::lexls

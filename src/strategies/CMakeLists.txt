@@ -1,0 +1,1 @@
+# Module strategies: sources are added here as the module grows (see doc/architecture.md).

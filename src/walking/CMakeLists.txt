@@ -1,0 +1,1 @@
+# Module walking: sources are added here as the module grows (see doc/architecture.md).
