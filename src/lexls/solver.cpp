@@ -1,0 +1,799 @@
+// The lexicographic least-squares solver (paper eq. 1-3). The method is written out in
+// doc/solver.md; the names below follow it:
+//
+//   x          the iterate (n)
+//   y = A x    the rows' current values (m), kept up to date for the rows of levels <= j
+//   Q = [Y Z]  orthogonal (n × n); the first k columns span the active hard rows, Z (n × r,
+//              r = n − k) is a basis of the free space
+//   T          (k × k) upper triangular, Yᵀ [a_active] = T: the factor of the active hard rows
+//   R, d       (r × r) upper triangular and (r): the factor of the current level's objective
+//              rows in the free space, [A_W Z; εI] = Q_W [R; 0], with d the rotated residual
+//              (b_W − A_W x) so that the full least-squares step is z = R⁻¹ d, Δx = Z z
+//
+// Level j minimizes ‖v_j‖² over the affine set left by the levels above (their rows held at
+// their optimal violations) with a primal active-set method: rows of level j that are
+// violated are in the objective set W (as a·x − v = bound, v free), the others are inactive
+// inequalities (v = 0); rows of levels above are hard (equalities where their optimal
+// violation is nonzero, inequalities otherwise). A blocking row of level j enters W; a
+// blocking row of a level above enters the hard set. Multipliers: a W row's is its own
+// violation v_i, a hard row's comes from T. Factors are updated by Givens rotations when a row
+// enters; they are rebuilt when one leaves.
+
+#include "crowdwalk/lexls/solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "crowdwalk/core/error.hpp"
+
+namespace crowdwalk::lexls {
+namespace {
+
+// Status of a row inside the solver (richer than the public RowState).
+enum class Row : std::int8_t {
+  kPending,        // level not reached yet
+  kInactive,       // inequality with v = 0, checked by the ratio test
+  kObjLower,       // in W, active at its lower bound (v ≤ 0 expected)
+  kObjUpper,       // in W, active at its upper bound (v ≥ 0 expected)
+  kObjEquality,    // in W, an equality row (any sign of v)
+  kHardLower,      // hard, active at its (effective) lower bound; may be dropped
+  kHardUpper,      // hard, active at its (effective) upper bound; may be dropped
+  kHardEquality,   // hard equality (an equality row, or a row frozen at a nonzero violation)
+  kImplicitEquality,  // like kHardEquality but linearly dependent on the active rows for now
+};
+
+bool is_objective(Row s) { return s == Row::kObjLower || s == Row::kObjUpper || s == Row::kObjEquality; }
+
+// A Givens rotation [c s; −s c] that maps (a, b) to (r, 0).
+struct Givens {
+  double c = 1.0;
+  double s = 0.0;
+  static Givens zeroing(double a, double b, double* r) {
+    Givens g;
+    if (b == 0.0) {
+      *r = a;
+      return g;
+    }
+    const double h = std::hypot(a, b);
+    g.c = a / h;
+    g.s = b / h;
+    *r = h;
+    return g;
+  }
+  void apply(double& a, double& b) const {
+    const double t = c * a + s * b;
+    b = -s * a + c * b;
+    a = t;
+  }
+};
+
+}  // namespace
+
+struct Solver::Workspace {
+  // ---- capacity
+  Index cap_n = 0, cap_m = 0, cap_levels = 0;
+
+  // ---- per-solve problem data (views of the hierarchy, plus derived per-row data)
+  const Hierarchy* h = nullptr;
+  Index n = 0, m = 0, levels = 0;
+  Vector row_norm;                 // (m) ‖a_i‖
+  std::vector<Index> simple_var;   // (m) the variable a single-variable row touches, or −1
+  Vector simple_coef;              // (m) its coefficient
+  Vector lo, up;                   // (m) effective bounds (shifted when a level is frozen)
+
+  // ---- iterate
+  Vector x, dx, y, dy;             // (n), (n), (m), (m)
+  std::vector<Row> status;         // (m)
+
+  // ---- hard set factorization
+  Matrix Q, T;                     // (n × n) each
+  Index k = 0;                     // number of active hard rows
+  std::vector<Index> active_row;   // (n) row of each column of T
+  std::vector<Index> implicit_rows;  // frozen equalities dependent on the active set
+  Index implicit_count = 0;
+  Index updates_since_refactor = 0;
+
+  // ---- level objective factorization
+  Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
+  Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
+  bool r_valid = false;
+  double eps = 0.0;                // step regularization of the current level
+  Matrix M;                        // ((m + n) × (n + 1)) scratch for rebuilding R
+  Vector house;                    // (m + n) Householder vector scratch
+
+  // ---- counters
+  Info info;
+  Index iteration_limit = 0;
+  Index degenerate_run = 0;
+  bool bland = false;
+
+  const Settings* settings = nullptr;
+
+  void reserve(Index cn, Index cm, Index cl) {
+    cap_n = std::max<Index>(cn, 1);
+    cap_m = std::max<Index>(cm, 1);
+    cap_levels = std::max<Index>(cl, 1);
+    row_norm.resize(cap_m);
+    simple_var.resize(static_cast<std::size_t>(cap_m));
+    simple_coef.resize(cap_m);
+    lo.resize(cap_m);
+    up.resize(cap_m);
+    x.resize(cap_n);
+    dx.resize(cap_n);
+    y.resize(cap_m);
+    dy.resize(cap_m);
+    status.resize(static_cast<std::size_t>(cap_m));
+    Q.resize(cap_n, cap_n);
+    T.resize(cap_n, cap_n);
+    active_row.resize(static_cast<std::size_t>(cap_n));
+    implicit_rows.resize(static_cast<std::size_t>(cap_m));
+    R.resize(cap_n, cap_n);
+    d.resize(cap_n);
+    z.resize(cap_n);
+    w.resize(cap_n);
+    g.resize(cap_n);
+    mu.resize(cap_n);
+    M.resize(cap_m + cap_n, cap_n + 1);
+    house.resize(cap_m + cap_n);
+  }
+
+  [[nodiscard]] Index r() const { return n - k; }
+  // True when x cannot move any more: no free direction, and no active inequality to drop.
+  [[nodiscard]] bool no_freedom() const {
+    if (r() > 0) return false;
+    for (Index c = 0; c < k; ++c) {
+      const Row s = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
+      if (s == Row::kHardLower || s == Row::kHardUpper) return false;
+    }
+    return true;
+  }
+  [[nodiscard]] double feas_tol(Index i) const {
+    return settings->feasibility_tolerance * std::max(1.0, row_norm[i]);
+  }
+
+  // a_i · v for an n-vector v (cheap for single-variable rows).
+  [[nodiscard]] double row_dot(Index i, const Vector& v) const {
+    const Index s = simple_var[static_cast<std::size_t>(i)];
+    if (s >= 0) return simple_coef[i] * v[s];
+    return h->A.row(i).dot(v.head(n));
+  }
+
+  // w = Qᵀ a_i (n).
+  void project_row(Index i) {
+    const Index s = simple_var[static_cast<std::size_t>(i)];
+    if (s >= 0) {
+      w.head(n) = simple_coef[i] * Q.topLeftCorner(n, n).row(s).transpose();
+    } else {
+      w.head(n).noalias() = Q.topLeftCorner(n, n).transpose() * h->A.row(i).transpose();
+    }
+  }
+
+  // The bound a row of the objective set is active at.
+  [[nodiscard]] double objective_bound(Index i) const {
+    return status[static_cast<std::size_t>(i)] == Row::kObjUpper ? up[i] : lo[i];
+  }
+
+  // ------------------------------------------------------------------ hard set updates
+  // Adds row i to the active hard set. Returns false (and changes nothing) when it is linearly
+  // dependent on the rows already active. With update_r, R and d are carried along.
+  bool hard_add(Index i, bool update_r) {
+    project_row(i);
+    const Index rr = r();
+    if (rr == 0) return false;
+    const double free_norm = w.segment(k, rr).norm();
+    if (!(free_norm > settings->rank_tolerance * std::max(row_norm[i], 1e-300))) return false;
+    // Rotate the free part of w into its first entry (column k of Q), bottom up.
+    for (Index c = n - 1; c > k; --c) {
+      if (w[c] == 0.0) continue;
+      double rho = 0.0;
+      const Givens gv = Givens::zeroing(w[c - 1], w[c], &rho);
+      w[c - 1] = rho;
+      w[c] = 0.0;
+      for (Index row = 0; row < n; ++row) gv.apply(Q(row, c - 1), Q(row, c));
+      if (update_r && r_valid) {
+        // Columns (c−1, c) of Q are columns (c−1−k, c−k) of R: rotate them, then fix the fill
+        // at R(c−k, c−1−k) with a row rotation.
+        const Index cl = c - 1 - k, cr = c - k;
+        for (Index row = 0; row <= cr; ++row) gv.apply(R(row, cl), R(row, cr));
+        double rho2 = 0.0;
+        const Givens gr = Givens::zeroing(R(cl, cl), R(cr, cl), &rho2);
+        R(cl, cl) = rho2;
+        R(cr, cl) = 0.0;
+        for (Index col = cr; col < rr; ++col) gr.apply(R(cl, col), R(cr, col));
+        gr.apply(d[cl], d[cr]);
+        ++info.factorization_updates;
+      }
+    }
+    ++info.factorization_updates;
+    T.col(k).head(k + 1) = w.head(k + 1);
+    active_row[static_cast<std::size_t>(k)] = i;
+    if (update_r && r_valid) {
+      // Drop R's first column (Q column k joins Y) and retriangularize the Hessenberg rest.
+      for (Index c = 0; c + 1 < rr; ++c) {
+        // R(c, c+1) and R(c+1, c+1) become the new diagonal / eliminated entries.
+        double rho = 0.0;
+        const Givens gv = Givens::zeroing(R(c, c + 1), R(c + 1, c + 1), &rho);
+        R(c, c + 1) = rho;
+        R(c + 1, c + 1) = 0.0;
+        for (Index col = c + 2; col < rr; ++col) gv.apply(R(c, col), R(c + 1, col));
+        gv.apply(d[c], d[c + 1]);
+      }
+      // Shift columns left by one so that R's column c again matches Q column k + c.
+      for (Index c = 0; c + 1 < rr; ++c) R.col(c).head(c + 1) = R.col(c + 1).head(c + 1);
+    } else {
+      r_valid = false;
+    }
+    ++k;
+    ++updates_since_refactor;
+    return true;
+  }
+
+  // Removes the active hard row in position p (0 ≤ p < k). R becomes invalid.
+  void hard_remove(Index p) {
+    for (Index c = p; c + 1 < k; ++c) {
+      T.col(c).head(c + 2) = T.col(c + 1).head(c + 2);
+      active_row[static_cast<std::size_t>(c)] = active_row[static_cast<std::size_t>(c + 1)];
+    }
+    // T(:, p..k−2) is upper Hessenberg: rotate rows (c, c+1) and Q columns (c, c+1).
+    for (Index c = p; c + 1 < k; ++c) {
+      double rho = 0.0;
+      const Givens gv = Givens::zeroing(T(c, c), T(c + 1, c), &rho);
+      T(c, c) = rho;
+      T(c + 1, c) = 0.0;
+      for (Index col = c + 1; col + 1 < k; ++col) gv.apply(T(c, col), T(c + 1, col));
+      for (Index row = 0; row < n; ++row) gv.apply(Q(row, c), Q(row, c + 1));
+      ++info.factorization_updates;
+    }
+    --k;
+    r_valid = false;
+    ++updates_since_refactor;
+  }
+
+  // Recomputes Q and T from the active rows (bounds rounding drift).
+  void refactor_hard() {
+    const Index count = k;
+    Q.topLeftCorner(n, n).setIdentity();
+    k = 0;
+    // Re-add in the same order; a row that became dependent (drift) is made implicit.
+    Index kept = 0;
+    for (Index c = 0; c < count; ++c) {
+      const Index i = active_row[static_cast<std::size_t>(c)];
+      // hard_add writes active_row[k]; k ≤ c so reading ahead stays valid.
+      if (hard_add(i, false)) {
+        ++kept;
+      } else if (status[static_cast<std::size_t>(i)] == Row::kHardEquality) {
+        status[static_cast<std::size_t>(i)] = Row::kImplicitEquality;
+        implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
+      } else {
+        status[static_cast<std::size_t>(i)] = Row::kInactive;
+      }
+    }
+    (void)kept;
+    ++info.refactorizations;
+    updates_since_refactor = 0;
+    r_valid = false;
+  }
+
+  // ------------------------------------------------------------------ level objective factor
+  // R, d from scratch: Householder QR of [A_W Z | b_W − y_W; εI | 0] for the rows of W in
+  // [begin, end).
+  void rebuild_r(Index begin, Index end) {
+    const Index rr = r();
+    Index rows = 0;
+    for (Index i = begin; i < end; ++i) {
+      if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
+      project_row(i);
+      M.row(rows).head(rr) = w.segment(k, rr).transpose();
+      M(rows, rr) = objective_bound(i) - y[i];
+      ++rows;
+    }
+    for (Index c = 0; c < rr; ++c) {
+      M.row(rows).head(rr + 1).setZero();
+      M(rows, c) = eps;
+      ++rows;
+    }
+    householder_r(rows, rr);
+    r_valid = true;
+    ++info.refactorizations;
+  }
+
+  // In-place Householder triangularization of M(0:rows, 0:cols+1); R, d from its top.
+  void householder_r(Index rows, Index cols) {
+    for (Index c = 0; c < cols; ++c) {
+      const Index len = rows - c;
+      auto col = M.col(c).segment(c, len);
+      const double norm = col.norm();
+      if (norm == 0.0) continue;
+      const double alpha = col[0] > 0 ? -norm : norm;
+      auto v = house.head(len);
+      v = col;
+      v[0] -= alpha;
+      const double vnorm_sq = v.squaredNorm();
+      if (vnorm_sq == 0.0) continue;
+      auto rest = M.block(c, c + 1, len, cols - c);
+      // rest −= v (vᵀ rest) · 2 / ‖v‖²
+      for (Index j = 0; j < rest.cols(); ++j) {
+        const double f = 2.0 * v.dot(rest.col(j)) / vnorm_sq;
+        rest.col(j) -= f * v;
+      }
+      M(c, c) = alpha;
+      col.tail(len - 1).setZero();
+    }
+    for (Index c = 0; c < cols; ++c) {
+      R.col(c).head(c + 1) = M.col(c).head(c + 1);
+      d[c] = M(c, cols);
+    }
+  }
+
+  // Adds objective row i of the current level to R, d (Givens), row = [a_i Z | bound − y_i].
+  void r_add_row(Index i) {
+    const Index rr = r();
+    project_row(i);
+    auto u = w.segment(k, rr);
+    double rhs = objective_bound(i) - y[i];
+    for (Index c = 0; c < rr; ++c) {
+      if (u[c] == 0.0) continue;
+      double rho = 0.0;
+      const Givens gv = Givens::zeroing(R(c, c), u[c], &rho);
+      R(c, c) = rho;
+      u[c] = 0.0;
+      for (Index col = c + 1; col < rr; ++col) gv.apply(R(c, col), u[col]);
+      gv.apply(d[c], rhs);
+    }
+    ++info.factorization_updates;
+  }
+
+  // ------------------------------------------------------------------ one level
+  // Minimizes ‖v‖² of the rows [begin, end) over the current affine set (see the file comment).
+  Status solve_level(Index begin, Index end, std::span<const RowState> guess) {
+    release_inequalities();
+    bool any_objective = false;
+    double level_scale = 0.0;
+    for (Index i = begin; i < end; ++i) {
+      Row s = Row::kInactive;
+      const double tol = feas_tol(i);
+      if (lo[i] == up[i]) {
+        s = Row::kObjEquality;
+      } else if (y[i] > up[i] + tol) {
+        s = Row::kObjUpper;
+      } else if (y[i] < lo[i] - tol) {
+        s = Row::kObjLower;
+      } else if (!guess.empty()) {
+        const RowState gs = guess[static_cast<std::size_t>(i)];
+        if (gs == RowState::kUpper && std::isfinite(up[i])) s = Row::kObjUpper;
+        if (gs == RowState::kLower && std::isfinite(lo[i])) s = Row::kObjLower;
+      }
+      status[static_cast<std::size_t>(i)] = s;
+      any_objective = any_objective || is_objective(s);
+      level_scale = std::max(level_scale, row_norm[i]);
+    }
+    if (!any_objective) return Status::kSolved;  // satisfied where we stand
+    eps = settings->step_regularization * std::max(level_scale, 1e-300);
+    r_valid = false;
+    return iterate(begin, end, /*least_norm=*/false);
+  }
+
+  // The spare freedom after the last level: min ½‖x‖² under every row held as a hard row.
+  Status solve_least_norm() {
+    r_valid = false;
+    return iterate(m, m, /*least_norm=*/true);
+  }
+
+  // The active-set loop of one level. Rows [begin, end) are the level's (empty for the
+  // least-norm level); rows [0, begin) are hard; the ratio test watches inactive rows of
+  // [0, max(end, checked_end)).
+  Status iterate(Index begin, Index end, bool least_norm) {
+    const Index checked_end = least_norm ? m : end;
+    for (;;) {
+      if (info.iterations >= iteration_limit) return Status::kIterationLimit;
+      if (updates_since_refactor >= settings->refactorization_period) refactor_hard();
+      const Index rr = r();
+      double dx_norm = 0.0;
+      if (rr > 0) {
+        if (least_norm) {
+          z.head(rr).noalias() = -(Q.block(0, k, n, rr).transpose() * x.head(n));
+        } else {
+          if (!r_valid) rebuild_r(begin, end);
+          solve_step();
+        }
+        dx.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
+        dx_norm = dx.head(n).norm();
+        if (!std::isfinite(dx_norm)) return Status::kNumericalFailure;
+      }
+      if (dx_norm > 0.0) {
+        // Ratio test over the inactive rows of [0, checked_end).
+        dy.head(checked_end).noalias() = h->A.topRows(checked_end) * dx.head(n);
+        double alpha = 1.0;
+        Index blocking = -1;
+        bool at_upper = false;
+        for (Index i = 0; i < checked_end; ++i) {
+          if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+          const double rate = dy[i];
+          const double threshold = 10.0 * settings->rank_tolerance * row_norm[i] * dx_norm;
+          double a_i = 0.0;
+          bool upper_side = false;
+          if (rate > threshold && up[i] < kInfinity) {
+            a_i = std::max(0.0, (up[i] - y[i]) / rate);
+            upper_side = true;
+          } else if (rate < -threshold && lo[i] > -kInfinity) {
+            a_i = std::max(0.0, (lo[i] - y[i]) / rate);
+          } else {
+            continue;
+          }
+          if (a_i < alpha) {  // strict: ties keep the smallest row index (also Bland's rule)
+            alpha = a_i;
+            blocking = i;
+            at_upper = upper_side;
+          }
+        }
+        x.head(n) += alpha * dx.head(n);
+        y.head(checked_end) += alpha * dy.head(checked_end);
+        if (!least_norm) d.head(rr) *= (1.0 - alpha);
+        if (blocking >= 0) {
+          note_step(alpha * dx_norm);
+          ++info.iterations;
+          if (blocking >= begin && blocking < end) {
+            // A row of this level reaches a bound: it joins the objective set.
+            y[blocking] = at_upper ? up[blocking] : lo[blocking];
+            status[static_cast<std::size_t>(blocking)] = at_upper ? Row::kObjUpper : Row::kObjLower;
+            if (r_valid) r_add_row(blocking);
+          } else {
+            y[blocking] = at_upper ? up[blocking] : lo[blocking];
+            status[static_cast<std::size_t>(blocking)] = at_upper ? Row::kHardUpper : Row::kHardLower;
+            if (!hard_add(blocking, !least_norm)) {
+              // Cannot happen in exact arithmetic (the row moved along the free space);
+              // keep it inactive at its bound.
+              status[static_cast<std::size_t>(blocking)] = Row::kInactive;
+            }
+          }
+          continue;
+        }
+        bland = false;
+        degenerate_run = 0;
+      }
+      // Full step taken: the level's optimum on the current active set. Check multipliers.
+      // Objective rows whose violation has the wrong sign lie strictly inside their bounds:
+      // all of them leave W at once (the relaxed problem's optimum is then no worse than with
+      // any single drop). Hard inequalities sit exactly at their bounds: one leaves at a time,
+      // the most negative (or, under Bland's rule, the smallest row index).
+      g.head(n).setZero();
+      Index objective_drops = 0;
+      Index first_objective_drop = -1;
+      if (least_norm) {
+        g.head(n) = x.head(n);
+      } else {
+        for (Index i = begin; i < end; ++i) {
+          const Row s = status[static_cast<std::size_t>(i)];
+          if (!is_objective(s)) continue;
+          const double v = y[i] - objective_bound(i);
+          const double signed_multiplier = s == Row::kObjUpper ? v : (s == Row::kObjLower ? -v : 0.0);
+          if (signed_multiplier * row_norm[i] < -settings->dual_tolerance) {
+            ++objective_drops;
+            if (first_objective_drop < 0) first_objective_drop = i;
+          }
+          const Index sv = simple_var[static_cast<std::size_t>(i)];
+          if (sv >= 0) {
+            g[sv] += v * simple_coef[i];
+          } else {
+            g.head(n) += v * h->A.row(i).transpose();
+          }
+        }
+      }
+      if (objective_drops > 0) {
+        ++info.iterations;
+        note_step(0.0);
+        for (Index i = begin; i < end; ++i) {
+          Row& s = status[static_cast<std::size_t>(i)];
+          if (s != Row::kObjUpper && s != Row::kObjLower) continue;
+          if (bland && i != first_objective_drop) continue;
+          const double v = y[i] - objective_bound(i);
+          const double signed_multiplier = s == Row::kObjUpper ? v : -v;
+          if (signed_multiplier * row_norm[i] >= -settings->dual_tolerance) continue;
+          const double tol = feas_tol(i);
+          if (s == Row::kObjUpper && y[i] < lo[i] - tol) {
+            s = Row::kObjLower;  // went through the whole interval: violated on the other side
+          } else if (s == Row::kObjLower && y[i] > up[i] + tol) {
+            s = Row::kObjUpper;
+          } else {
+            s = Row::kInactive;
+          }
+        }
+        r_valid = false;
+        continue;
+      }
+      Index drop = -1;
+      Index drop_position = -1;
+      if (k > 0) {
+        // T μ = −Yᵀ g.
+        mu.head(k).noalias() = -(Q.leftCols(k).topRows(n).transpose() * g.head(n));
+        for (Index c = k - 1; c >= 0; --c) {
+          double s = mu[c];
+          for (Index j = c + 1; j < k; ++j) s -= T(c, j) * mu[j];
+          mu[c] = s / T(c, c);
+        }
+        double worst = -settings->dual_tolerance;
+        for (Index c = 0; c < k; ++c) {
+          const Index row = active_row[static_cast<std::size_t>(c)];
+          const Row s = status[static_cast<std::size_t>(row)];
+          double scaled = 0.0;
+          if (s == Row::kHardUpper) scaled = mu[c] * row_norm[row];
+          else if (s == Row::kHardLower) scaled = -mu[c] * row_norm[row];
+          else continue;
+          if (scaled >= -settings->dual_tolerance) continue;
+          if (bland ? (drop < 0 || row < drop) : scaled < worst) {
+            worst = scaled;
+            drop = row;
+            drop_position = c;
+          }
+        }
+      }
+      if (drop < 0) return Status::kSolved;
+      ++info.iterations;
+      note_step(0.0);
+      hard_remove(drop_position);
+      status[static_cast<std::size_t>(drop)] = Row::kInactive;
+      restore_implicit();
+    }
+  }
+
+  // Makes every active hard inequality inactive (at its bound). Done when a level starts: the
+  // multipliers that held them were those of the level above, and the ratio test brings back
+  // the ones this level pushes on, each for the price of one Givens sweep (dropping one costs a
+  // refactorization).
+  void release_inequalities() {
+    bool released = false;
+    for (Index c = k - 1; c >= 0; --c) {
+      const Index row = active_row[static_cast<std::size_t>(c)];
+      Row& s = status[static_cast<std::size_t>(row)];
+      if (s == Row::kHardLower || s == Row::kHardUpper) {
+        hard_remove(c);
+        s = Row::kInactive;
+        released = true;
+      }
+    }
+    if (released) restore_implicit();
+  }
+
+  // Frozen equalities that were dependent may have become independent after a drop.
+  void restore_implicit() {
+    for (Index p = 0; p < implicit_count;) {
+      const Index e = implicit_rows[static_cast<std::size_t>(p)];
+      if (hard_add(e, false)) {
+        status[static_cast<std::size_t>(e)] = Row::kHardEquality;
+        implicit_rows[static_cast<std::size_t>(p)] = implicit_rows[static_cast<std::size_t>(--implicit_count)];
+      } else {
+        ++p;
+      }
+    }
+  }
+
+  void note_step(double length) {
+    if (length > 0.0) {
+      degenerate_run = 0;
+      bland = false;
+      return;
+    }
+    ++info.degenerate_steps;
+    if (++degenerate_run > settings->degenerate_steps_before_bland && !bland) {
+      bland = true;
+      info.cycling_detected = true;
+    }
+  }
+
+  // Holds the level's rows at their optimum for the levels below (formulation §4): rows with a
+  // nonzero violation (and equality rows) become hard equalities at their current value; rows
+  // active at a bound with zero violation become hard inequalities held at that value; the
+  // others stay inequalities.
+  void freeze_level(Index begin, Index end) {
+    for (Index i = begin; i < end; ++i) {
+      Row& s = status[static_cast<std::size_t>(i)];
+      if (is_objective(s)) {
+        const double v = y[i] - objective_bound(i);
+        if (s == Row::kObjEquality || std::abs(v) > feas_tol(i)) {
+          lo[i] = up[i] = y[i];
+          s = Row::kHardEquality;
+          if (!hard_add(i, false)) {
+            s = Row::kImplicitEquality;
+            implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
+          }
+        } else {
+          // Satisfied, at its bound: an inequality for the levels below, held where it is.
+          // It stays inactive; the ratio test brings it back if a lower level pushes on it.
+          lo[i] = std::min(lo[i], y[i]);
+          up[i] = std::max(up[i], y[i]);
+          s = Row::kInactive;
+        }
+      } else if (s == Row::kInactive) {
+        lo[i] = std::min(lo[i], y[i]);
+        up[i] = std::max(up[i], y[i]);
+      }
+    }
+  }
+
+  // z = R⁻¹ d (r).
+  void solve_step() {
+    const Index rr = r();
+    for (Index c = rr - 1; c >= 0; --c) {
+      double s = d[c];
+      for (Index j = c + 1; j < rr; ++j) s -= R(c, j) * z[j];
+      z[c] = R(c, c) != 0.0 ? s / R(c, c) : 0.0;
+    }
+  }
+};
+
+// ==================================================================== Solver
+
+Solver::Solver(Settings settings) : settings_(settings), work_(std::make_unique<Workspace>()) {
+  settings_.validate();
+  work_->reserve(1, 1, 1);
+}
+
+Solver::Solver(Index max_variables, Index max_rows, Index max_levels, Settings settings)
+    : settings_(settings), work_(std::make_unique<Workspace>()) {
+  settings_.validate();
+  resize(max_variables, max_rows, max_levels);
+}
+
+Solver::~Solver() = default;
+Solver::Solver(Solver&&) noexcept = default;
+Solver& Solver::operator=(Solver&&) noexcept = default;
+
+void Solver::resize(Index max_variables, Index max_rows, Index max_levels) {
+  require(max_variables >= 0 && max_rows >= 0 && max_levels >= 0,
+          "lexls::Solver::resize: expected sizes >= 0, got " + std::to_string(max_variables) + ", " +
+              std::to_string(max_rows) + ", " + std::to_string(max_levels));
+  work_->reserve(max_variables, max_rows, max_levels);
+  result_.x.resize(max_variables);
+  result_.violation.resize(max_rows);
+  result_.level_violation_sq.resize(max_levels);
+  result_.working_set.reserve(static_cast<std::size_t>(std::max<Index>(max_rows, 1)));
+}
+
+void Solver::set_settings(const Settings& settings) {
+  settings.validate();
+  settings_ = settings;
+}
+
+void Solver::reset() {
+  result_.x.setZero();
+  result_.violation.setZero();
+  result_.level_violation_sq.setZero();
+  std::fill(result_.working_set.begin(), result_.working_set.end(), RowState::kInactive);
+  result_.info = Info{};
+}
+
+const Result& Solver::solve(const Hierarchy& hierarchy) {
+  hierarchy.validate();
+  return solve_impl(hierarchy, nullptr, {});
+}
+
+const Result& Solver::solve(const Hierarchy& hierarchy, const WarmStart& warm) {
+  hierarchy.validate();
+  require_size("lexls::Solver::solve: warm start x", warm.x.size(), hierarchy.num_variables());
+  require_all_finite("lexls::Solver::solve: warm start x", warm.x);
+  if (!warm.working_set.empty()) {
+    require_size("lexls::Solver::solve: warm start working set", static_cast<Index>(warm.working_set.size()),
+                 hierarchy.num_rows());
+  }
+  return solve_impl(hierarchy, &warm.x, warm.working_set);
+}
+
+const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<const Vector>* x0,
+                                 std::span<const RowState> guess) {
+  const auto start_time = std::chrono::steady_clock::now();
+  Workspace& ws = *work_;
+  const Index n = hierarchy.num_variables();
+  const Index m = hierarchy.num_rows();
+  const Index levels = hierarchy.num_levels();
+  if (n > ws.cap_n || m > ws.cap_m || levels > ws.cap_levels) {
+    resize(std::max(n, ws.cap_n), std::max(m, ws.cap_m), std::max(levels, ws.cap_levels));
+  }
+  ws.settings = &settings_;
+  ws.h = &hierarchy;
+  ws.n = n;
+  ws.m = m;
+  ws.levels = levels;
+  ws.info = Info{};
+  ws.iteration_limit = settings_.iteration_limit_per_row * (m + n) + 10;
+  ws.degenerate_run = 0;
+  ws.bland = false;
+  ws.k = 0;
+  ws.implicit_count = 0;
+  ws.updates_since_refactor = 0;
+  ws.r_valid = false;
+  ws.Q.topLeftCorner(n, n).setIdentity();
+
+  // Per-row data: norms, single-variable rows, effective bounds.
+  for (Index i = 0; i < m; ++i) {
+    Index nonzeros = 0, var = -1;
+    double sq = 0.0;
+    for (Index c = 0; c < n; ++c) {
+      const double a = hierarchy.A(i, c);
+      if (a != 0.0) {
+        ++nonzeros;
+        var = c;
+        sq += a * a;
+      }
+    }
+    ws.row_norm[i] = std::sqrt(sq);
+    ws.simple_var[static_cast<std::size_t>(i)] = nonzeros == 1 ? var : -1;
+    ws.simple_coef[i] = nonzeros == 1 ? hierarchy.A(i, var) : 0.0;
+    ws.lo[i] = hierarchy.lower[i];
+    ws.up[i] = hierarchy.upper[i];
+    ws.status[static_cast<std::size_t>(i)] = Row::kPending;
+  }
+
+  if (x0 != nullptr) {
+    ws.x.head(n) = *x0;
+  } else {
+    ws.x.head(n).setZero();
+  }
+
+  Status status = Status::kSolved;
+  Index level = 0;
+  for (; level < levels && status == Status::kSolved; ++level) {
+    const Index begin = hierarchy.level_begin(level), end = hierarchy.level_end(level);
+    // Values of this level's rows at the current x.
+    for (Index i = begin; i < end; ++i) ws.y[i] = ws.row_dot(i, ws.x);
+    if (ws.no_freedom()) {
+      // No freedom left: the remaining levels are only evaluated.
+      for (Index i = begin; i < end; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
+      continue;
+    }
+    ++ws.info.levels_with_freedom;
+    status = ws.solve_level(begin, end, guess);
+    ws.freeze_level(begin, end);
+  }
+  for (; level < levels; ++level) {
+    for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {
+      ws.y[i] = ws.row_dot(i, ws.x);
+      ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
+    }
+  }
+  if (status == Status::kSolved && settings_.least_norm && !ws.no_freedom()) status = ws.solve_least_norm();
+  ws.info.free_dimension = ws.r();
+
+  // Result: x, violations from a fresh A x, working set.
+  result_.x.resize(n);
+  result_.x = ws.x.head(n);
+  result_.violation.resize(m);
+  result_.level_violation_sq.resize(levels);
+  result_.working_set.resize(static_cast<std::size_t>(m));
+  for (Index j = 0; j < levels; ++j) {
+    double sum = 0.0;
+    for (Index i = hierarchy.level_begin(j); i < hierarchy.level_end(j); ++i) {
+      const double yi = ws.row_dot(i, ws.x);
+      const double v = yi - std::clamp(yi, hierarchy.lower[i], hierarchy.upper[i]);
+      result_.violation[i] = v;
+      sum += v * v;
+      RowState state = RowState::kInactive;
+      if (hierarchy.lower[i] == hierarchy.upper[i]) {
+        state = RowState::kEquality;
+      } else {
+        switch (ws.status[static_cast<std::size_t>(i)]) {
+          case Row::kObjLower:
+          case Row::kHardLower: state = RowState::kLower; break;
+          case Row::kObjUpper:
+          case Row::kHardUpper: state = RowState::kUpper; break;
+          case Row::kObjEquality:
+          case Row::kHardEquality:
+          case Row::kImplicitEquality:
+            state = yi > hierarchy.upper[i] - ws.feas_tol(i) ? RowState::kUpper : RowState::kLower;
+            break;
+          default: state = RowState::kInactive; break;
+        }
+      }
+      result_.working_set[static_cast<std::size_t>(i)] = state;
+    }
+    result_.level_violation_sq[j] = sum;
+  }
+  ws.info.status = status;
+  ws.info.solve_time_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start_time).count();
+  result_.info = ws.info;
+  return result_;
+}
+
+}  // namespace crowdwalk::lexls

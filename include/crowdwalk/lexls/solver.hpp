@@ -56,6 +56,8 @@ class Solver {
 
  private:
   struct Workspace;
+  const Result& solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<const Vector>* x0,
+                           std::span<const RowState> guess);
   Settings settings_;
   std::unique_ptr<Workspace> work_;
   Result result_;
