@@ -99,9 +99,8 @@ struct Solver::Workspace {
   Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
   Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
   bool r_valid = false;
+  bool skip_least_norm = false;    // the last level fixed x: nothing is left for min ‖x‖²
   double eps = 0.0;                // step regularization of the current level
-  Matrix M;                        // ((m + n) × (n + 1)) scratch for rebuilding R
-  Vector house;                    // (m + n) Householder vector scratch
 
   // ---- counters
   Info info;
@@ -135,8 +134,6 @@ struct Solver::Workspace {
     w.resize(cap_n);
     g.resize(cap_n);
     mu.resize(cap_n);
-    M.resize(cap_m + cap_n, cap_n + 1);
-    house.resize(cap_m + cap_n);
   }
 
   [[nodiscard]] Index r() const { return n - k; }
@@ -277,54 +274,30 @@ struct Solver::Workspace {
   }
 
   // ------------------------------------------------------------------ level objective factor
-  // R, d from scratch: Householder QR of [A_W Z | b_W − y_W; εI | 0] for the rows of W in
-  // [begin, end).
+  // R, d from scratch for the rows of W in [begin, end): R = εI, d = 0, then every row
+  // [a_i Z | bound − y_i] folded in by Givens rotations (the εI block is triangular already, so
+  // a level with few objective rows costs few rotations).
   void rebuild_r(Index begin, Index end) {
     const Index rr = r();
-    Index rows = 0;
-    for (Index i = begin; i < end; ++i) {
-      if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
-      project_row(i);
-      M.row(rows).head(rr) = w.segment(k, rr).transpose();
-      M(rows, rr) = objective_bound(i) - y[i];
-      ++rows;
-    }
-    for (Index c = 0; c < rr; ++c) {
-      M.row(rows).head(rr + 1).setZero();
-      M(rows, c) = eps;
-      ++rows;
-    }
-    householder_r(rows, rr);
+    R.topLeftCorner(rr, rr).setZero();
+    R.diagonal().head(rr).setConstant(eps);
+    d.head(rr).setZero();
     r_valid = true;
+    for (Index i = begin; i < end; ++i) {
+      if (is_objective(status[static_cast<std::size_t>(i)])) r_add_row(i);
+    }
     ++info.refactorizations;
   }
 
-  // In-place Householder triangularization of M(0:rows, 0:cols+1); R, d from its top.
-  void householder_r(Index rows, Index cols) {
-    for (Index c = 0; c < cols; ++c) {
-      const Index len = rows - c;
-      auto col = M.col(c).segment(c, len);
-      const double norm = col.norm();
-      if (norm == 0.0) continue;
-      const double alpha = col[0] > 0 ? -norm : norm;
-      auto v = house.head(len);
-      v = col;
-      v[0] -= alpha;
-      const double vnorm_sq = v.squaredNorm();
-      if (vnorm_sq == 0.0) continue;
-      auto rest = M.block(c, c + 1, len, cols - c);
-      // rest −= v (vᵀ rest) · 2 / ‖v‖²
-      for (Index j = 0; j < rest.cols(); ++j) {
-        const double f = 2.0 * v.dot(rest.col(j)) / vnorm_sq;
-        rest.col(j) -= f * v;
-      }
-      M(c, c) = alpha;
-      col.tail(len - 1).setZero();
+  // True when the level's least-squares optimum on the current free space is unique (no
+  // direction is held by the regularization alone).
+  [[nodiscard]] bool objective_has_full_rank() const {
+    if (!r_valid) return false;
+    const Index rr = r();
+    for (Index c = 0; c < rr; ++c) {
+      if (!(std::abs(R(c, c)) > 1e6 * eps)) return false;
     }
-    for (Index c = 0; c < cols; ++c) {
-      R.col(c).head(c + 1) = M.col(c).head(c + 1);
-      d[c] = M(c, cols);
-    }
+    return true;
   }
 
   // Adds objective row i of the current level to R, d (Givens), row = [a_i Z | bound − y_i].
@@ -348,7 +321,9 @@ struct Solver::Workspace {
   // ------------------------------------------------------------------ one level
   // Minimizes ‖v‖² of the rows [begin, end) over the current affine set (see the file comment).
   Status solve_level(Index begin, Index end, std::span<const RowState> guess) {
-    release_inequalities();
+    // Cold: the active inequalities were held by the level above's multipliers; let them go.
+    // Warm: the guess says which ones stay, so keep them.
+    if (guess.empty()) release_inequalities();
     bool any_objective = false;
     double level_scale = 0.0;
     for (Index i = begin; i < end; ++i) {
@@ -372,6 +347,7 @@ struct Solver::Workspace {
     if (!any_objective) return Status::kSolved;  // satisfied where we stand
     eps = settings->step_regularization * std::max(level_scale, 1e-300);
     r_valid = false;
+    if (!guess.empty()) guided_step(begin, end, guess);
     return iterate(begin, end, /*least_norm=*/false);
   }
 
@@ -408,46 +384,14 @@ struct Solver::Workspace {
         double alpha = 1.0;
         Index blocking = -1;
         bool at_upper = false;
-        for (Index i = 0; i < checked_end; ++i) {
-          if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
-          const double rate = dy[i];
-          const double threshold = 10.0 * settings->rank_tolerance * row_norm[i] * dx_norm;
-          double a_i = 0.0;
-          bool upper_side = false;
-          if (rate > threshold && up[i] < kInfinity) {
-            a_i = std::max(0.0, (up[i] - y[i]) / rate);
-            upper_side = true;
-          } else if (rate < -threshold && lo[i] > -kInfinity) {
-            a_i = std::max(0.0, (lo[i] - y[i]) / rate);
-          } else {
-            continue;
-          }
-          if (a_i < alpha) {  // strict: ties keep the smallest row index (also Bland's rule)
-            alpha = a_i;
-            blocking = i;
-            at_upper = upper_side;
-          }
-        }
+        ratio_test(checked_end, dx_norm, &alpha, &blocking, &at_upper);
         x.head(n) += alpha * dx.head(n);
         y.head(checked_end) += alpha * dy.head(checked_end);
         if (!least_norm) d.head(rr) *= (1.0 - alpha);
         if (blocking >= 0) {
           note_step(alpha * dx_norm);
           ++info.iterations;
-          if (blocking >= begin && blocking < end) {
-            // A row of this level reaches a bound: it joins the objective set.
-            y[blocking] = at_upper ? up[blocking] : lo[blocking];
-            status[static_cast<std::size_t>(blocking)] = at_upper ? Row::kObjUpper : Row::kObjLower;
-            if (r_valid) r_add_row(blocking);
-          } else {
-            y[blocking] = at_upper ? up[blocking] : lo[blocking];
-            status[static_cast<std::size_t>(blocking)] = at_upper ? Row::kHardUpper : Row::kHardLower;
-            if (!hard_add(blocking, !least_norm)) {
-              // Cannot happen in exact arithmetic (the row moved along the free space);
-              // keep it inactive at its bound.
-              status[static_cast<std::size_t>(blocking)] = Row::kInactive;
-            }
-          }
+          take_blocking(begin, end, blocking, at_upper, /*update_r=*/!least_norm);
           continue;
         }
         bland = false;
@@ -534,8 +478,157 @@ struct Solver::Workspace {
       note_step(0.0);
       hard_remove(drop_position);
       status[static_cast<std::size_t>(drop)] = Row::kInactive;
-      restore_implicit();
     }
+  }
+
+  // Warm start: one step toward the optimum of the level on the guessed working set. Rows of
+  // the levels above that the guess marks active join the hard set at their bounds (although x
+  // is not on them yet); the step goes to the least-squares point of that active set, as far
+  // as the rows outside it allow. When it arrives, the guessed rows are active for real; when a
+  // row blocks, they leave again and the ordinary iterations go on from the point reached
+  // (still feasible: it lies between x and points on the guessed bounds).
+  void guided_step(Index begin, Index end, std::span<const RowState> guess) {
+    const Index k0 = k;
+    for (Index i = 0; i < begin; ++i) {
+      if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+      const RowState gs = guess[static_cast<std::size_t>(i)];
+      const bool upper = gs == RowState::kUpper;
+      if (!upper && gs != RowState::kLower) continue;
+      const double bound = upper ? up[i] : lo[i];
+      if (!std::isfinite(bound)) continue;
+      if (hard_add(i, false)) status[static_cast<std::size_t>(i)] = upper ? Row::kHardUpper : Row::kHardLower;
+    }
+    if (k == k0) return;
+    // Range-space part: Tᵀ u = residuals of the new rows (zero for the rows active before).
+    for (Index c = 0; c < k; ++c) {
+      double res = 0.0;
+      if (c >= k0) {
+        const Index row = active_row[static_cast<std::size_t>(c)];
+        res = (status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row]) - y[row];
+      }
+      for (Index j = 0; j < c; ++j) res -= T(j, c) * mu[j];
+      mu[c] = res / T(c, c);
+    }
+    g.head(n).noalias() = Q.leftCols(k).topRows(n) * mu.head(k);  // Δx_Y
+    // Objective rows seen from x + Δx_Y.
+    for (Index i = begin; i < end; ++i) {
+      if (is_objective(status[static_cast<std::size_t>(i)])) {
+        dy[i] = row_dot(i, g);
+        y[i] += dy[i];
+      }
+    }
+    const Index rr = r();
+    if (rr > 0) {
+      rebuild_r(begin, end);
+      solve_step();
+    }
+    for (Index i = begin; i < end; ++i) {
+      if (is_objective(status[static_cast<std::size_t>(i)])) y[i] -= dy[i];
+    }
+    dx.head(n) = g.head(n);
+    if (rr > 0) dx.head(n).noalias() += Q.block(0, k, n, rr) * z.head(rr);
+    const double dx_norm = dx.head(n).norm();
+    double alpha = 1.0;
+    Index blocking = -1;
+    bool at_upper = false;
+    if (std::isfinite(dx_norm) && dx_norm > 0.0) {
+      dy.head(end).noalias() = h->A.topRows(end) * dx.head(n);
+      ratio_test(end, dx_norm, &alpha, &blocking, &at_upper);
+      x.head(n) += alpha * dx.head(n);
+      y.head(end) += alpha * dy.head(end);
+    } else if (!std::isfinite(dx_norm)) {
+      alpha = 0.0;
+    }
+    ++info.iterations;
+    if (blocking < 0 && alpha == 1.0) {
+      for (Index c = k0; c < k; ++c) {
+        const Index row = active_row[static_cast<std::size_t>(c)];
+        y[row] = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row];
+      }
+      // At the least-squares point of the active set: the residual seen from here is zero.
+      if (rr > 0) d.head(rr).setZero();
+      return;
+    }
+    r_valid = false;
+    for (Index c = k - 1; c >= k0; --c) {
+      status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])] = Row::kInactive;
+      hard_remove(c);
+    }
+    if (blocking >= 0) take_blocking(begin, end, blocking, at_upper, /*update_r=*/false);
+  }
+
+  // The ratio test over the inactive rows of [0, checked_end) along dx (dy = A dx): the largest
+  // α ≤ *alpha keeping them within their bounds, and the first row to block (smallest index on
+  // ties, which is also Bland's rule).
+  void ratio_test(Index checked_end, double dx_norm, double* alpha, Index* blocking, bool* at_upper) const {
+    for (Index i = 0; i < checked_end; ++i) {
+      if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+      const double rate = dy[i];
+      const double threshold = 10.0 * settings->rank_tolerance * row_norm[i] * dx_norm;
+      double a_i = 0.0;
+      bool upper_side = false;
+      if (rate > threshold && up[i] < kInfinity) {
+        a_i = std::max(0.0, (up[i] - y[i]) / rate);
+        upper_side = true;
+      } else if (rate < -threshold && lo[i] > -kInfinity) {
+        a_i = std::max(0.0, (lo[i] - y[i]) / rate);
+      } else {
+        continue;
+      }
+      if (a_i < *alpha) {
+        *alpha = a_i;
+        *blocking = i;
+        *at_upper = upper_side;
+      }
+    }
+  }
+
+  // A row reached a bound: a row of this level joins the objective set, a row of a level above
+  // the hard set.
+  void take_blocking(Index begin, Index end, Index blocking, bool at_upper, bool update_r) {
+    y[blocking] = at_upper ? up[blocking] : lo[blocking];
+    if (blocking >= begin && blocking < end) {
+      status[static_cast<std::size_t>(blocking)] = at_upper ? Row::kObjUpper : Row::kObjLower;
+      if (update_r && r_valid) {
+        r_add_row(blocking);
+      } else {
+        r_valid = false;
+      }
+    } else {
+      status[static_cast<std::size_t>(blocking)] = at_upper ? Row::kHardUpper : Row::kHardLower;
+      if (!hard_add(blocking, update_r)) {
+        // Cannot happen in exact arithmetic (the row moved along the free space); keep it
+        // inactive at its bound.
+        status[static_cast<std::size_t>(blocking)] = Row::kInactive;
+      }
+    }
+  }
+
+  // Row i (an equality being frozen) is dependent on the active rows (w = Qᵀ a_i holds its
+  // coordinates): if an active inequality takes part in it, the equality takes that
+  // inequality's place, so that equalities (permanent) rather than inequalities (droppable)
+  // hold x. Returns false when a_i depends on equalities alone: it is then redundant for good.
+  bool swap_in_equality(Index i) {
+    // T α = w[0:k]: a_i = Σ α_c a_active(c).
+    for (Index c = k - 1; c >= 0; --c) {
+      double v = w[c];
+      for (Index j = c + 1; j < k; ++j) v -= T(c, j) * mu[j];
+      mu[c] = v / T(c, c);
+    }
+    const double scale = k > 0 ? mu.head(k).cwiseAbs().maxCoeff() : 0.0;
+    Index best = -1;
+    double best_value = 1e-8 * scale;
+    for (Index c = 0; c < k; ++c) {
+      const Row st = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
+      if ((st == Row::kHardLower || st == Row::kHardUpper) && std::abs(mu[c]) > best_value) {
+        best_value = std::abs(mu[c]);
+        best = c;
+      }
+    }
+    if (best < 0) return false;
+    status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(best)])] = Row::kInactive;
+    hard_remove(best);
+    return hard_add(i, false);
   }
 
   // Makes every active hard inequality inactive (at its bound). Done when a level starts: the
@@ -553,20 +646,7 @@ struct Solver::Workspace {
         released = true;
       }
     }
-    if (released) restore_implicit();
-  }
-
-  // Frozen equalities that were dependent may have become independent after a drop.
-  void restore_implicit() {
-    for (Index p = 0; p < implicit_count;) {
-      const Index e = implicit_rows[static_cast<std::size_t>(p)];
-      if (hard_add(e, false)) {
-        status[static_cast<std::size_t>(e)] = Row::kHardEquality;
-        implicit_rows[static_cast<std::size_t>(p)] = implicit_rows[static_cast<std::size_t>(--implicit_count)];
-      } else {
-        ++p;
-      }
-    }
+    (void)released;
   }
 
   void note_step(double length) {
@@ -594,7 +674,7 @@ struct Solver::Workspace {
         if (s == Row::kObjEquality || std::abs(v) > feas_tol(i)) {
           lo[i] = up[i] = y[i];
           s = Row::kHardEquality;
-          if (!hard_add(i, false)) {
+          if (!hard_add(i, false) && !swap_in_equality(i)) {
             s = Row::kImplicitEquality;
             implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
           }
@@ -703,6 +783,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.implicit_count = 0;
   ws.updates_since_refactor = 0;
   ws.r_valid = false;
+  ws.skip_least_norm = false;
   ws.Q.topLeftCorner(n, n).setIdentity();
 
   // Per-row data: norms, single-variable rows, effective bounds.
@@ -744,7 +825,14 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     }
     ++ws.info.levels_with_freedom;
     status = ws.solve_level(begin, end, guess);
-    ws.freeze_level(begin, end);
+    // The last level needs freezing only for the least-norm stage, and only when its own
+    // optimum left some freedom.
+    const bool last = level + 1 == levels;
+    if (!last || (settings_.least_norm && !ws.objective_has_full_rank())) {
+      ws.freeze_level(begin, end);
+    } else {
+      ws.skip_least_norm = true;
+    }
   }
   for (; level < levels; ++level) {
     for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {
@@ -752,8 +840,8 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
     }
   }
-  if (status == Status::kSolved && settings_.least_norm && !ws.no_freedom()) status = ws.solve_least_norm();
-  ws.info.free_dimension = ws.r();
+  if (status == Status::kSolved && settings_.least_norm && !ws.skip_least_norm && !ws.no_freedom()) status = ws.solve_least_norm();
+  ws.info.free_dimension = ws.skip_least_norm ? 0 : ws.r();
 
   // Result: x, violations from a fresh A x, working set.
   result_.x.resize(n);
@@ -768,22 +856,16 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       const double v = yi - std::clamp(yi, hierarchy.lower[i], hierarchy.upper[i]);
       result_.violation[i] = v;
       sum += v * v;
+      // The working set reported: rows at (or beyond) a bound at x, which is what a warm
+      // start of a nearby problem needs.
       RowState state = RowState::kInactive;
+      const double tol = ws.feas_tol(i);
       if (hierarchy.lower[i] == hierarchy.upper[i]) {
         state = RowState::kEquality;
-      } else {
-        switch (ws.status[static_cast<std::size_t>(i)]) {
-          case Row::kObjLower:
-          case Row::kHardLower: state = RowState::kLower; break;
-          case Row::kObjUpper:
-          case Row::kHardUpper: state = RowState::kUpper; break;
-          case Row::kObjEquality:
-          case Row::kHardEquality:
-          case Row::kImplicitEquality:
-            state = yi > hierarchy.upper[i] - ws.feas_tol(i) ? RowState::kUpper : RowState::kLower;
-            break;
-          default: state = RowState::kInactive; break;
-        }
+      } else if (yi >= hierarchy.upper[i] - tol) {
+        state = RowState::kUpper;
+      } else if (yi <= hierarchy.lower[i] + tol) {
+        state = RowState::kLower;
       }
       result_.working_set[static_cast<std::size_t>(i)] = state;
     }

@@ -1,1 +1,1 @@
-crowdwalk_add_test(test_lexls SOURCES test_hierarchy.cpp DEPENDS crowdwalk::lexls)
+crowdwalk_add_test(test_lexls SOURCES test_hierarchy.cpp test_io.cpp DEPENDS crowdwalk::lexls)

@@ -1,0 +1,70 @@
+// Settings of the random crowd generator (paper §V, formulation §6): an aggregate with in-class
+// defaults, its fields listed once in visit().
+#pragma once
+
+#include "crowdwalk/core/types.hpp"
+
+namespace crowdwalk::crowd {
+
+/// M people placed uniformly over an axis-aligned area ahead of the robot, walking toward −x at
+/// velocity (−crowd_speed, ṁʸ), ṁʸ ~ N(0, lateral_speed_stddev) (clipped to ±lateral_speed_clip
+/// when clip_lateral_speed). Nobody starts within min_initial_distance of the robot at the origin.
+struct CrowdSettings {
+  /// M, number of people.
+  Index size = 16;
+  /// ṁˣ ≥ 0 [m/s]: every person's speed toward −x (velocity x-component is −crowd_speed).
+  double crowd_speed = 0.5;
+  /// Standard deviation of the lateral speed ṁʸ [m/s] before clipping (paper: N(0, 0.2)).
+  double lateral_speed_stddev = 0.2;
+  /// Clip ṁʸ to [−lateral_speed_clip, lateral_speed_clip] [default: on; Table III gives
+  /// [−0.2, 0.2]]. Clipping maps a draw beyond the bound to the bound (no redraw).
+  bool clip_lateral_speed = true;
+  /// The clip bound > 0 [m/s]; read only when clip_lateral_speed.
+  double lateral_speed_clip = 0.2;
+  /// Area of the initial positions [m], x ∈ [area_x_min, area_x_max), y ∈ [area_y_min, area_y_max)
+  /// [default: the 10 m × 8 m area x ∈ [1, 11], y ∈ [−4, 4]].
+  double area_x_min = 1.0;
+  double area_x_max = 11.0;
+  double area_y_min = -4.0;
+  double area_y_max = 4.0;
+  /// d0 ≥ 0 [m]: nobody starts at a distance < d0 from the robot's CoM at the origin
+  /// [default 0.5 m, the minimal separation distance of formulation §3 C].
+  double min_initial_distance = 0.5;
+  /// Rejection sampling gives up on a person after this many rejected positions (≥ 1) and
+  /// generate_crowd throws.
+  Index max_placement_attempts = 10000;
+
+  /// Calls f(name, field) for every field, in declaration order (drives files, CLI, printing).
+  template <class F>
+  void visit(F&& f) {
+    visit_fields(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_fields(*this, f);
+  }
+
+  /// Throws crowdwalk::InvalidInput "CrowdSettings::<field>: expected …, got …" for a value
+  /// out of its range.
+  void validate() const;
+
+  bool operator==(const CrowdSettings&) const = default;
+
+ private:
+  template <class Self, class F>
+  static void visit_fields(Self& self, F& f) {
+    f("size", self.size);
+    f("crowd_speed", self.crowd_speed);
+    f("lateral_speed_stddev", self.lateral_speed_stddev);
+    f("clip_lateral_speed", self.clip_lateral_speed);
+    f("lateral_speed_clip", self.lateral_speed_clip);
+    f("area_x_min", self.area_x_min);
+    f("area_x_max", self.area_x_max);
+    f("area_y_min", self.area_y_min);
+    f("area_y_max", self.area_y_max);
+    f("min_initial_distance", self.min_initial_distance);
+    f("max_placement_attempts", self.max_placement_attempts);
+  }
+};
+
+}  // namespace crowdwalk::crowd

@@ -1,0 +1,47 @@
+#include "crowdwalk/crowd/crowd_settings.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "crowdwalk/core/error.hpp"
+
+namespace crowdwalk::crowd {
+
+namespace {
+
+std::string field(const char* name) { return std::string("CrowdSettings::") + name; }
+
+void require_nonnegative(const char* name, double value) {
+  require(std::isfinite(value) && value >= 0.0,
+          field(name) + ": expected a finite number >= 0, got " + format_double(value));
+}
+
+void require_finite_named(const char* name, double value) {
+  require(std::isfinite(value), field(name) + ": expected a finite number, got " + format_double(value));
+}
+
+}  // namespace
+
+void CrowdSettings::validate() const {
+  require(size >= 0, field("size") + ": expected an integer >= 0, got " + std::to_string(size));
+  require_nonnegative("crowd_speed", crowd_speed);
+  require_nonnegative("lateral_speed_stddev", lateral_speed_stddev);
+  if (clip_lateral_speed) {
+    require(std::isfinite(lateral_speed_clip) && lateral_speed_clip > 0.0,
+            field("lateral_speed_clip") + ": expected a finite number > 0 (clip_lateral_speed is true), got " +
+                format_double(lateral_speed_clip));
+  }
+  require_finite_named("area_x_min", area_x_min);
+  require_finite_named("area_x_max", area_x_max);
+  require_finite_named("area_y_min", area_y_min);
+  require_finite_named("area_y_max", area_y_max);
+  require(area_x_max > area_x_min, field("area_x_max") + ": expected a number > area_x_min = " +
+                                       format_double(area_x_min) + ", got " + format_double(area_x_max));
+  require(area_y_max > area_y_min, field("area_y_max") + ": expected a number > area_y_min = " +
+                                       format_double(area_y_min) + ", got " + format_double(area_y_max));
+  require_nonnegative("min_initial_distance", min_initial_distance);
+  require(max_placement_attempts >= 1,
+          field("max_placement_attempts") + ": expected an integer >= 1, got " + std::to_string(max_placement_attempts));
+}
+
+}  // namespace crowdwalk::crowd

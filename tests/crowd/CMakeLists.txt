@@ -1,0 +1,3 @@
+crowdwalk_add_test(test_crowd
+  SOURCES test_generation.cpp test_crowd_io.cpp test_perception.cpp test_collision.cpp test_ucy.cpp test_allocations.cpp
+  DEPENDS crowdwalk::crowd)
