@@ -7,3 +7,5 @@ function(crowdwalk_add_benchmark name)
   target_compile_definitions(${name} PRIVATE CROWDWALK_SHARED_DIR="${CROWDWALK_SHARED_DIR}"
                              CROWDWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
+
+crowdwalk_add_benchmark(bench_lexls SOURCES bench_lexls.cpp DEPENDS crowdwalk::lexls)

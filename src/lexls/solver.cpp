@@ -92,6 +92,7 @@ struct Solver::Workspace {
   Index k = 0;                     // number of active hard rows
   std::vector<Index> active_row;   // (n) row of each column of T
   std::vector<Index> implicit_rows;  // frozen equalities dependent on the active set
+  std::vector<std::pair<double, Index>> breakpoints;  // (m) scratch of the line search
   Index implicit_count = 0;
   Index updates_since_refactor = 0;
 
@@ -99,7 +100,14 @@ struct Solver::Workspace {
   Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
   Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
   bool r_valid = false;
-  bool skip_least_norm = false;    // the last level fixed x: nothing is left for min ‖x‖²
+  bool skip_least_norm = false;
+  RowMatrix gathered;              // (m × n) objective rows of a level, gathered for rebuild_r
+  Matrix M;                        // ((m + n) × (n + 1)) scratch of rebuild_r
+  Vector house;                    // (n + 1) scratch of householder_r
+  bool d_stale = false;
+  Index polish_rounds = 0;         // re-anchorings of the regularization in this level
+  static constexpr Index kPolishRounds = 3;            // R changed in a way that d was not carried along
+  Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved    // the last level fixed x: nothing is left for min ‖x‖²
   double eps = 0.0;                // step regularization of the current level
 
   // ---- counters
@@ -128,6 +136,10 @@ struct Solver::Workspace {
     T.resize(cap_n, cap_n);
     active_row.resize(static_cast<std::size_t>(cap_n));
     implicit_rows.resize(static_cast<std::size_t>(cap_m));
+    breakpoints.resize(static_cast<std::size_t>(cap_m));
+    gathered.resize(cap_m, cap_n);
+    M.resize(cap_m + cap_n, cap_n + 1);
+    house.resize(cap_n + 1);
     R.resize(cap_n, cap_n);
     d.resize(cap_n);
     z.resize(cap_n);
@@ -244,8 +256,118 @@ struct Solver::Workspace {
       ++info.factorization_updates;
     }
     --k;
-    r_valid = false;
     ++updates_since_refactor;
+    // Q column k is free now. Move it to the end of Z so that R gains a last column (a cheap
+    // append) instead of a first one.
+    if (r_valid) {
+      const Index rr = r();
+      for (Index row = 0; row < n; ++row) {
+        const double moved = Q(row, k);
+        for (Index c = k; c + 1 < n; ++c) Q(row, c) = Q(row, c + 1);
+        Q(row, n - 1) = moved;
+      }
+      if (!r_append_last_column(rr)) r_valid = false;
+    }
+  }
+
+  // R gains the column of the free direction q = Q(:, n−1) (R is (rr−1) × (rr−1) before):
+  // with H = A_Wᵀ A_W + ε² I, the new column solves R₀ᵀ c = Z₀ᵀ H q and its diagonal is
+  // ρ = √(qᵀ H q − ‖c‖²). Returns false when ρ is lost to cancellation (then R is rebuilt).
+  bool r_append_last_column(Index rr) {
+    const Index old_r = rr - 1;
+    const auto q = Q.col(n - 1).head(n);
+    // h = A_Wᵀ (A_W q): accumulate over the objective rows.
+    g.head(n).setZero();
+    double qhq = eps * eps;
+    for (Index i = level_begin_; i < level_end_; ++i) {
+      if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
+      const Index sv = simple_var[static_cast<std::size_t>(i)];
+      if (sv >= 0) {
+        const double aq = simple_coef[i] * q[sv];
+        g[sv] += simple_coef[i] * aq;
+        qhq += aq * aq;
+      } else {
+        const double aq = h->A.row(i).dot(q);
+        g.head(n) += aq * h->A.row(i).transpose();
+        qhq += aq * aq;
+      }
+    }
+    // c = R₀⁻ᵀ (Z₀ᵀ h), with Z₀ = Q(:, k .. n−2).
+    auto c = R.col(old_r).head(old_r);
+    c.noalias() = Q.block(0, k, n, old_r).transpose() * g.head(n);
+    for (Index i = 0; i < old_r; ++i) {
+      double v = c[i];
+      for (Index j = 0; j < i; ++j) v -= R(j, i) * c[j];
+      c[i] = v / R(i, i);
+    }
+    const double rho_sq = qhq - c.squaredNorm();
+    if (!(rho_sq > 1e-8 * qhq) || !(rho_sq > 0.0)) return false;
+    R(old_r, old_r) = std::sqrt(rho_sq);
+    R.row(old_r).head(old_r).setZero();
+    ++info.factorization_updates;
+    d_stale = true;
+    return true;
+  }
+
+  // Removes objective row i from R (RᵀR −= u uᵀ with u = Zᵀ a_i), by the LINPACK downdate.
+  // Returns false when the downdate would lose the factor (then R is rebuilt).
+  bool r_remove_row(Index i) {
+    const Index rr = r();
+    project_row(i);
+    auto u = w.segment(k, rr);
+    // Rᵀ a = u, into z.
+    for (Index c = 0; c < rr; ++c) {
+      double v = u[c];
+      for (Index j = 0; j < c; ++j) v -= R(j, c) * z[j];
+      z[c] = v / R(c, c);
+    }
+    const double norm_sq = z.head(rr).squaredNorm();
+    if (!(norm_sq < 1.0 - 1e-8)) return false;
+    double alpha = std::sqrt(1.0 - norm_sq);
+    // Rotations from the bottom; cosines in mu, sines in g.
+    for (Index c = rr - 1; c >= 0; --c) {
+      const double scale = alpha + std::abs(z[c]);
+      const double a = alpha / scale, b = z[c] / scale;
+      const double norm = std::hypot(a, b);
+      mu[c] = a / norm;
+      g[c] = b / norm;
+      alpha = scale * norm;
+    }
+    for (Index j = 0; j < rr; ++j) {
+      double xx = 0.0;
+      for (Index c = j; c >= 0; --c) {
+        const double t = mu[c] * xx + g[c] * R(c, j);
+        R(c, j) = mu[c] * R(c, j) - g[c] * xx;
+        xx = t;
+      }
+    }
+    ++info.factorization_updates;
+    d_stale = true;
+    return true;
+  }
+
+  // d from R and the current residual: Rᵀ d = Zᵀ A_Wᵀ (b_W − y_W) (the regularization is then
+  // anchored at the current x).
+  void recompute_d() {
+    const Index rr = r();
+    g.head(n).setZero();
+    for (Index i = level_begin_; i < level_end_; ++i) {
+      if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
+      const double res = objective_bound(i) - y[i];
+      const Index sv = simple_var[static_cast<std::size_t>(i)];
+      if (sv >= 0) {
+        g[sv] += simple_coef[i] * res;
+      } else {
+        g.head(n) += res * h->A.row(i).transpose();
+      }
+    }
+    d.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * g.head(n);
+    for (Index c = 0; c < rr; ++c) {
+      double v = d[c];
+      for (Index j = 0; j < c; ++j) v -= R(j, c) * d[j];
+      d[c] = v / R(c, c);
+    }
+    d_stale = false;
   }
 
   // Recomputes Q and T from the active rows (bounds rounding drift).
@@ -274,19 +396,60 @@ struct Solver::Workspace {
   }
 
   // ------------------------------------------------------------------ level objective factor
-  // R, d from scratch for the rows of W in [begin, end): R = εI, d = 0, then every row
-  // [a_i Z | bound − y_i] folded in by Givens rotations (the εI block is triangular already, so
-  // a level with few objective rows costs few rotations).
+  // R, d from scratch for the rows of W in [begin, end). With few rows: R = εI, d = 0 and each
+  // row [a_i Z | bound − y_i] folded in by Givens rotations (≈ 6 r² flops a row). With many:
+  // the block [A_W Z | b_W − y_W; εI | 0] is formed by one matrix product and triangularized
+  // by Householder reflections (≈ 2 (|W| + r) r² flops).
   void rebuild_r(Index begin, Index end) {
     const Index rr = r();
-    R.topLeftCorner(rr, rr).setZero();
-    R.diagonal().head(rr).setConstant(eps);
-    d.head(rr).setZero();
+    Index rows = 0;
+    for (Index i = begin; i < end; ++i) rows += is_objective(status[static_cast<std::size_t>(i)]) ? 1 : 0;
     r_valid = true;
-    for (Index i = begin; i < end; ++i) {
-      if (is_objective(status[static_cast<std::size_t>(i)])) r_add_row(i);
-    }
+    d_stale = false;
     ++info.refactorizations;
+    if (2 * rows <= rr) {
+      R.topLeftCorner(rr, rr).setZero();
+      R.diagonal().head(rr).setConstant(eps);
+      d.head(rr).setZero();
+      for (Index i = begin; i < end; ++i) {
+        if (is_objective(status[static_cast<std::size_t>(i)])) r_add_row(i);
+      }
+      return;
+    }
+    // Gather the objective rows, then M = [A_W | b − y] (Q_Z) in one product.
+    Index row = 0;
+    for (Index i = begin; i < end; ++i) {
+      if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
+      gathered.row(row).head(n) = h->A.row(i);
+      M(row, rr) = objective_bound(i) - y[i];
+      ++row;
+    }
+    M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+    M.block(rows, 0, rr, rr + 1).setZero();
+    M.block(rows, 0, rr, rr).diagonal().setConstant(eps);
+    householder_r(rows + rr, rr);
+  }
+
+  // In-place Householder triangularization of M(0:rows, 0:cols+1); R, d from its top.
+  void householder_r(Index rows, Index cols) {
+    for (Index c = 0; c < cols; ++c) {
+      const Index len = rows - c;
+      auto col = M.col(c).segment(c, len);
+      const double norm = col.norm();
+      if (norm == 0.0) continue;
+      const double alpha = col[0] > 0 ? -norm : norm;
+      col[0] -= alpha;  // col is now the Householder vector v
+      const double vnorm_sq = col.squaredNorm();
+      auto rest = M.block(c, c + 1, len, cols - c);
+      // rest −= v (vᵀ rest) · 2 / ‖v‖²
+      house.head(cols - c).noalias() = rest.transpose() * col;
+      rest.noalias() -= (2.0 / vnorm_sq) * col * house.head(cols - c).transpose();
+      col[0] = alpha;
+    }
+    for (Index c = 0; c < cols; ++c) {
+      R.col(c).head(c + 1) = M.col(c).head(c + 1);
+      d[c] = M(c, cols);
+    }
   }
 
   // True when the level's least-squares optimum on the current free space is unique (no
@@ -321,9 +484,13 @@ struct Solver::Workspace {
   // ------------------------------------------------------------------ one level
   // Minimizes ‖v‖² of the rows [begin, end) over the current affine set (see the file comment).
   Status solve_level(Index begin, Index end, std::span<const RowState> guess) {
-    // Cold: the active inequalities were held by the level above's multipliers; let them go.
-    // Warm: the guess says which ones stay, so keep them.
-    if (guess.empty()) release_inequalities();
+    r_valid = false;
+    polish_rounds = 0;
+    level_begin_ = begin;
+    level_end_ = end;
+    // The active inequalities of the level above stay; those this level does not want leave
+    // through the multiplier test (a cheap update of R), which costs fewer iterations than
+    // letting all go and finding them again.
     bool any_objective = false;
     double level_scale = 0.0;
     for (Index i = begin; i < end; ++i) {
@@ -354,6 +521,7 @@ struct Solver::Workspace {
   // The spare freedom after the last level: min ½‖x‖² under every row held as a hard row.
   Status solve_least_norm() {
     r_valid = false;
+    d_stale = false;
     return iterate(m, m, /*least_norm=*/true);
   }
 
@@ -362,6 +530,8 @@ struct Solver::Workspace {
   // [0, max(end, checked_end)).
   Status iterate(Index begin, Index end, bool least_norm) {
     const Index checked_end = least_norm ? m : end;
+    level_begin_ = begin;
+    level_end_ = end;
     for (;;) {
       if (info.iterations >= iteration_limit) return Status::kIterationLimit;
       if (updates_since_refactor >= settings->refactorization_period) refactor_hard();
@@ -372,6 +542,7 @@ struct Solver::Workspace {
           z.head(rr).noalias() = -(Q.block(0, k, n, rr).transpose() * x.head(n));
         } else {
           if (!r_valid) rebuild_r(begin, end);
+          if (d_stale) recompute_d();
           solve_step();
         }
         dx.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
@@ -381,6 +552,7 @@ struct Solver::Workspace {
       if (dx_norm > 0.0) {
         // Ratio test over the inactive rows of [0, checked_end).
         dy.head(checked_end).noalias() = h->A.topRows(checked_end) * dx.head(n);
+        if (!least_norm && !bland && line_search(begin, end, rr, dx_norm)) continue;
         double alpha = 1.0;
         Index blocking = -1;
         bool at_upper = false;
@@ -441,10 +613,11 @@ struct Solver::Workspace {
           } else if (s == Row::kObjLower && y[i] > up[i] + tol) {
             s = Row::kObjUpper;
           } else {
+            if (r_valid && !r_remove_row(i)) r_valid = false;
             s = Row::kInactive;
           }
         }
-        r_valid = false;
+        d_stale = true;
         continue;
       }
       Index drop = -1;
@@ -473,7 +646,16 @@ struct Solver::Workspace {
           }
         }
       }
-      if (drop < 0) return Status::kSolved;
+      if (drop < 0) {
+        // Optimal on this active set, up to the regularization anchored where R was built:
+        // re-anchor at x and take the step again, so that directions the level barely sees
+        // (singular values near ε) still reach the exact optimum. A few rounds suffice: each
+        // one removes the bias on every direction whose singular value exceeds ε.
+        if (least_norm || eps == 0.0 || polish_rounds >= kPolishRounds || rr == 0) return Status::kSolved;
+        ++polish_rounds;
+        recompute_d();
+        continue;
+      }
       ++info.iterations;
       note_step(0.0);
       hard_remove(drop_position);
@@ -555,6 +737,67 @@ struct Solver::Workspace {
       hard_remove(c);
     }
     if (blocking >= 0) take_blocking(begin, end, blocking, at_upper, /*update_r=*/false);
+  }
+
+  // A step that passes through the bounds of this level's rows: along dx (dy = A dx), the
+  // level's true violation ‖v‖² is convex and piecewise quadratic in the step length α; rows of
+  // the level that cross a bound just add a term, so the step goes to the minimum of that
+  // function (or to the first row of a level above that blocks), and every row it crossed joins
+  // W at once. Returns false, having changed nothing, when no row of this level would block
+  // before the full step or the hard rows; the plain ratio test then takes over.
+  bool line_search(Index begin, Index end, Index rr, double dx_norm) {
+    double alpha_hard = 1.0;
+    Index blocking_hard = -1;
+    bool hard_upper = false;
+    ratio_test(begin, dx_norm, &alpha_hard, &blocking_hard, &hard_upper);
+    Index count = 0;
+    for (Index i = begin; i < end; ++i) {
+      if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+      const double rate = dy[i];
+      const double threshold = 10.0 * settings->rank_tolerance * row_norm[i] * dx_norm;
+      double a_i = 0.0;
+      if (rate > threshold && up[i] < kInfinity) {
+        a_i = std::max(0.0, (up[i] - y[i]) / rate);
+      } else if (rate < -threshold && lo[i] > -kInfinity) {
+        a_i = std::max(0.0, (lo[i] - y[i]) / rate);
+      } else {
+        continue;
+      }
+      if (a_i < alpha_hard) breakpoints[static_cast<std::size_t>(count++)] = {a_i, i};
+    }
+    if (count == 0) return false;
+    std::sort(breakpoints.begin(), breakpoints.begin() + count);
+    // ½ φ′(α) = α (D + S₂) − (D + S₁) with D = ‖d‖² (the W rows: φ_W = D (1 − α)² + const)
+    // and, over the rows crossed so far, S₂ = Σ dyᵢ², S₁ = Σ dyᵢ² αᵢ.
+    const double big_d = d.head(rr).squaredNorm();
+    double s1 = 0.0, s2 = 0.0;
+    Index crossed = 0;
+    double alpha = alpha_hard;
+    for (; crossed < count; ++crossed) {
+      const auto [a_b, i] = breakpoints[static_cast<std::size_t>(crossed)];
+      const double stationary = (big_d + s1) / std::max(big_d + s2, 1e-300);
+      if (stationary <= a_b) {
+        alpha = stationary;
+        break;
+      }
+      s1 += dy[i] * dy[i] * a_b;
+      s2 += dy[i] * dy[i];
+    }
+    if (crossed == count) alpha = std::min(alpha_hard, (big_d + s1) / std::max(big_d + s2, 1e-300));
+    x.head(n) += alpha * dx.head(n);
+    y.head(end) += alpha * dy.head(end);
+    if (r_valid) d.head(rr) *= (1.0 - alpha);
+    ++info.iterations;
+    note_step(alpha * dx_norm);
+    for (Index c = 0; c < crossed; ++c) {
+      const Index i = breakpoints[static_cast<std::size_t>(c)].second;
+      status[static_cast<std::size_t>(i)] = dy[i] > 0.0 ? Row::kObjUpper : Row::kObjLower;
+      if (r_valid) r_add_row(i);
+    }
+    if (crossed == count && alpha == alpha_hard && blocking_hard >= 0) {
+      take_blocking(begin, end, blocking_hard, hard_upper, /*update_r=*/true);
+    }
+    return true;
   }
 
   // The ratio test over the inactive rows of [0, checked_end) along dx (dy = A dx): the largest
@@ -667,6 +910,7 @@ struct Solver::Workspace {
   // active at a bound with zero violation become hard inequalities held at that value; the
   // others stay inequalities.
   void freeze_level(Index begin, Index end) {
+    r_valid = false;
     for (Index i = begin; i < end; ++i) {
       Row& s = status[static_cast<std::size_t>(i)];
       if (is_objective(s)) {
