@@ -9,3 +9,4 @@ function(crowdwalk_add_benchmark name)
 endfunction()
 
 crowdwalk_add_benchmark(bench_lexls SOURCES bench_lexls.cpp DEPENDS crowdwalk::lexls)
+crowdwalk_add_benchmark(bench_walking SOURCES bench_walking.cpp DEPENDS crowdwalk::walking)

@@ -10,4 +10,8 @@ namespace crowdwalk::app {
 /// `crowdwalk solve FILE [--json] [--repeat K]`: solve a hierarchy stored in LexLS format.
 void add_solve_command(CLI::App& app);
 
+/// `crowdwalk run SCENARIO --out DIR [--dump-hierarchy CYCLE FILE]`: run a scenario, write
+/// DIR/trace.csv and DIR/summary.json.
+void add_run_command(CLI::App& app);
+
 }  // namespace crowdwalk::app

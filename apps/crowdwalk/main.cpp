@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   CLI::App app{"crowdwalk: safe navigation of a biped robot walking in a crowd"};
   app.require_subcommand(1);
   crowdwalk::app::add_solve_command(app);
+  crowdwalk::app::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,1 +1,4 @@
-# Module sim: sources are added here as the module grows (see doc/architecture.md).
+crowdwalk_add_module(sim
+  SOURCES reference_schedule.cpp scenario.cpp simulation.cpp run_output.cpp
+  DEPENDS crowdwalk::walking
+  PRIVATE_DEPENDS yaml-cpp nlohmann_json::nlohmann_json)

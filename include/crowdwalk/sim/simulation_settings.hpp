@@ -1,0 +1,61 @@
+// Settings of one closed-loop run (duration, seed, reference velocity schedule, failure
+// tolerance, stopping): an aggregate whose fields are listed once in visit().
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "crowdwalk/sim/reference_schedule.hpp"
+#include "crowdwalk/walking/robot_settings.hpp"
+#include "crowdwalk/walking/robot_state.hpp"
+
+namespace crowdwalk::sim {
+
+[[nodiscard]] std::optional<walking::Side> side_from_string(std::string_view text);
+
+struct SimulationSettings {
+  double duration = 20.0;  ///< [s], a multiple of robot.sampling_period
+  std::uint64_t seed = 0;  ///< recorded; every random draw of the run derives from it
+  /// ċ_ref(t); empty: the constant controller.reference_velocity.
+  std::vector<VelocityKeyframe> reference_velocity{};
+  /// After the initial double support, this foot supports first (the other steps) [default].
+  walking::Side first_support = walking::Side::kRight;
+  /// Tolerance of the failure checks on the plant: CoP outside the support polygon, leg length
+  /// beyond L [m] [default].
+  double feasibility_tolerance = 1e-3;
+  /// When ċ_ref = 0, stand (formulation §6 standing) as soon as the capture point lies in the
+  /// support polygon, or, at the sample where a foot has just landed, in the hull of both feet;
+  /// resume walking when ċ_ref ≠ 0 [default].
+  bool stand_when_stopped = true;
+  /// Start of the window over which the summary averages the CoM velocity [s] [default].
+  double velocity_average_start = 3.0;
+
+  template <class F>
+  void visit(F&& f) {
+    visit_fields(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_fields(*this, f);
+  }
+  template <class S, class F>
+  static void visit_fields(S& s, F& f) {
+    f("duration", s.duration);
+    f("seed", s.seed);
+    f("reference_velocity", s.reference_velocity);
+    f("first_support", s.first_support);
+    f("feasibility_tolerance", s.feasibility_tolerance);
+    f("stand_when_stopped", s.stand_when_stopped);
+    f("velocity_average_start", s.velocity_average_start);
+  }
+
+  /// Throws crowdwalk::InvalidInput "<context>.<field>: expected ..., got ..." (duration not a
+  /// positive multiple of robot.sampling_period, negative tolerance, bad keyframes).
+  void validate(const walking::RobotSettings& robot, std::string_view context = "simulation") const;
+  /// round(duration / T).
+  [[nodiscard]] Index num_cycles(const walking::RobotSettings& robot) const;
+};
+
+}  // namespace crowdwalk::sim

@@ -1,0 +1,298 @@
+#include "crowdwalk/sim/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <type_traits>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/walking/format.hpp"
+#include "settings_json.hpp"
+
+namespace crowdwalk::sim {
+
+using walking::format_number;
+
+std::optional<walking::Side> side_from_string(std::string_view text) {
+  if (text == "left") return walking::Side::kLeft;
+  if (text == "right") return walking::Side::kRight;
+  return std::nullopt;
+}
+
+void SimulationSettings::validate(const walking::RobotSettings& robot, std::string_view context) const {
+  const std::string c(context);
+  require(std::isfinite(duration) && duration > 0.0,
+          c + ".duration: expected a number > 0, got " + format_number(duration));
+  require(walking::is_multiple_of(duration, robot.sampling_period),
+          c + ".duration: expected a multiple of robot.sampling_period (" + format_number(robot.sampling_period) +
+              "), got " + format_number(duration));
+  require(std::isfinite(feasibility_tolerance) && feasibility_tolerance >= 0.0,
+          c + ".feasibility_tolerance: expected a number >= 0, got " + format_number(feasibility_tolerance));
+  require(std::isfinite(velocity_average_start) && velocity_average_start >= 0.0,
+          c + ".velocity_average_start: expected a number >= 0, got " + format_number(velocity_average_start));
+  if (!reference_velocity.empty()) {
+    const ReferenceSchedule check(reference_velocity, c + ".reference_velocity");
+    (void)check;
+  }
+}
+
+Index SimulationSettings::num_cycles(const walking::RobotSettings& robot) const {
+  return static_cast<Index>(std::llround(duration / robot.sampling_period));
+}
+
+void Scenario::validate() const {
+  robot.validate("robot");
+  controller.validate(robot, "controller");
+  simulation.validate(robot, "simulation");
+}
+
+ReferenceSchedule Scenario::reference_schedule() const {
+  if (simulation.reference_velocity.empty()) return ReferenceSchedule(controller.reference_velocity);
+  return ReferenceSchedule(simulation.reference_velocity, "simulation.reference_velocity");
+}
+
+namespace {
+
+// Reads a YAML map into a struct with visit(): every key must be a field; each field's value
+// must have the field's type. Messages: "<source>: <key>: expected ..., got ...".
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& message) const { throw InvalidInput(source_ + ": " + message); }
+
+  static std::string describe(const YAML::Node& node) {
+    switch (node.Type()) {
+      case YAML::NodeType::Null:
+        return "nothing";
+      case YAML::NodeType::Sequence:
+        return "a list";
+      case YAML::NodeType::Map:
+        return "a map";
+      case YAML::NodeType::Scalar:
+        return "'" + node.Scalar() + "'";
+      default:
+        return "an undefined value";
+    }
+  }
+
+  template <class T>
+  void read_struct(const YAML::Node& node, const std::string& key, T& target) {
+    if (!node.IsMap()) fail((key.empty() ? std::string("the file") : key) + ": expected a map, got " + describe(node));
+    std::vector<std::string> names;
+    target.visit([&](const char* name, auto& field) {
+      names.emplace_back(name);
+      const YAML::Node child = node[name];
+      if (!child.IsDefined()) return;
+      const std::string child_key = key.empty() ? std::string(name) : key + "." + name;
+      given.insert(child_key);
+      read(child, child_key, field);
+    });
+    for (const auto& entry : node) {
+      const std::string name = entry.first.as<std::string>();
+      bool known = false;
+      for (const auto& n : names) known = known || n == name;
+      if (!known) {
+        std::string list;
+        for (std::size_t i = 0; i < names.size(); ++i) list += (i == 0 ? "" : ", ") + names[i];
+        fail("unknown key '" + (key.empty() ? name : key + "." + name) + "' (expected one of: " + list + ")");
+      }
+    }
+  }
+
+  /// Every key present in the file (dotted).
+  std::set<std::string> given;
+
+ private:
+  static std::optional<double> number(const YAML::Node& node) {
+    if (!node.IsScalar()) return std::nullopt;
+    const std::string& text = node.Scalar();
+    double value = 0.0;
+    const char* begin = text.data();
+    if (!text.empty() && text[0] == '+') ++begin;
+    const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
+    if (ec != std::errc{} || end != text.data() + text.size() || begin == end) return std::nullopt;
+    return value;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, double& out) {
+    const auto v = number(node);
+    if (!v) fail(key + ": expected a number, got " + describe(node));
+    out = *v;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, Index& out) {
+    const auto v = number(node);
+    if (!v || *v != std::floor(*v) || std::abs(*v) > 1e15) fail(key + ": expected an integer, got " + describe(node));
+    out = static_cast<Index>(*v);
+  }
+
+  void read(const YAML::Node& node, const std::string& key, std::uint64_t& out) {
+    if (node.IsScalar()) {
+      const std::string& text = node.Scalar();
+      std::uint64_t value = 0;
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+      if (ec == std::errc{} && end == text.data() + text.size() && !text.empty()) {
+        out = value;
+        return;
+      }
+    }
+    fail(key + ": expected an integer >= 0, got " + describe(node));
+  }
+
+  void read(const YAML::Node& node, const std::string& key, bool& out) {
+    if (node.IsScalar() && (node.Scalar() == "true" || node.Scalar() == "false")) {
+      out = node.Scalar() == "true";
+      return;
+    }
+    fail(key + ": expected true or false, got " + describe(node));
+  }
+
+  void read(const YAML::Node& node, const std::string& key, Vector2& out) {
+    if (node.IsSequence() && node.size() == 2) {
+      const auto x = number(node[0]);
+      const auto y = number(node[1]);
+      if (x && y) {
+        out = {*x, *y};
+        return;
+      }
+    }
+    fail(key + ": expected a list of two numbers [x, y], got " + describe(node));
+  }
+
+  void read(const YAML::Node& node, const std::string& key, walking::WarmStartMode& out) {
+    const auto v = node.IsScalar() ? walking::warm_start_mode_from_string(node.Scalar()) : std::nullopt;
+    if (!v) fail(key + ": expected one of cold, shifted_solution, shifted_working_set, got " + describe(node));
+    out = *v;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, walking::Side& out) {
+    const auto v = node.IsScalar() ? side_from_string(node.Scalar()) : std::nullopt;
+    if (!v) fail(key + ": expected left or right, got " + describe(node));
+    out = *v;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, Interpolation& out) {
+    const auto v = node.IsScalar() ? interpolation_from_string(node.Scalar()) : std::nullopt;
+    if (!v) fail(key + ": expected one of step, linear, polar, got " + describe(node));
+    out = *v;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, std::vector<VelocityKeyframe>& out) {
+    if (!node.IsSequence()) fail(key + ": expected a list of {time, velocity[, interpolation]}, got " + describe(node));
+    out.clear();
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      VelocityKeyframe k;
+      const std::string where = key + "[" + std::to_string(i) + "]";
+      read_struct(node[i], where, k);
+      if (!node[i]["time"].IsDefined()) fail(where + ".time: expected a number, got nothing");
+      if (!node[i]["velocity"].IsDefined())
+        fail(where + ".velocity: expected a list of two numbers [x, y], got nothing");
+      out.push_back(k);
+    }
+  }
+
+  // Nested settings (anything with visit()).
+  template <class T>
+  requires requires(T& t) {
+    t.visit([](const char*, auto&) {});
+  }
+  void read(const YAML::Node& node, const std::string& key, T& out) { read_struct(node, key, out); }
+
+  std::string source_;
+};
+
+// JSON through visit().
+struct JsonWriter {
+  nlohmann::ordered_json& out;
+
+  template <class T>
+  void operator()(const char* name, const T& field) const {
+    out[name] = value(field);
+  }
+
+  static nlohmann::ordered_json value(double v) {
+    if (std::isfinite(v)) return v;
+    return format_number(v);
+  }
+  static nlohmann::ordered_json value(Index v) { return v; }
+  static nlohmann::ordered_json value(std::uint64_t v) { return v; }
+  static nlohmann::ordered_json value(bool v) { return v; }
+  static nlohmann::ordered_json value(const Vector2& v) { return nlohmann::ordered_json::array({v.x(), v.y()}); }
+  static nlohmann::ordered_json value(walking::WarmStartMode v) { return std::string(walking::to_string(v)); }
+  static nlohmann::ordered_json value(walking::Side v) { return std::string(walking::to_string(v)); }
+  static nlohmann::ordered_json value(Interpolation v) { return std::string(to_string(v)); }
+  static nlohmann::ordered_json value(const std::vector<VelocityKeyframe>& v) {
+    auto a = nlohmann::ordered_json::array();
+    for (const auto& k : v) a.push_back(object(k));
+    return a;
+  }
+  template <class T>
+  requires requires(T& t) {
+    t.visit([](const char*, auto&) {});
+  }
+  static nlohmann::ordered_json value(const T& v) { return object(v); }
+  template <class T>
+  static nlohmann::ordered_json object(const T& v) {
+    nlohmann::ordered_json o = nlohmann::ordered_json::object();
+    T copy = v;  // some settings (lexls::Settings) only have a non-const visit()
+    copy.visit(JsonWriter{o});
+    return o;
+  }
+};
+
+}  // namespace
+
+namespace detail {
+nlohmann::ordered_json to_json(const Scenario& scenario) {
+  nlohmann::ordered_json o = nlohmann::ordered_json::object();
+  Scenario copy = scenario;
+  copy.visit(JsonWriter{o});
+  return o;
+}
+}  // namespace detail
+
+Scenario parse_scenario(std::string_view text, std::string_view source) {
+  Reader reader{std::string(source)};
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    reader.fail("not valid YAML: line " + std::to_string(e.mark.line + 1) + ", column " +
+                std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  Scenario scenario;
+  scenario.source = std::string(source);
+  if (root.IsNull()) {
+    // An empty file: every default.
+  } else {
+    reader.read_struct(root, "", scenario);
+  }
+  if (reader.given.count("controller.reference_velocity") != 0 && !scenario.simulation.reference_velocity.empty()) {
+    reader.fail(
+        "simulation.reference_velocity: expected either controller.reference_velocity (a constant) or "
+        "simulation.reference_velocity (a schedule), got both");
+  }
+  try {
+    scenario.validate();
+  } catch (const InvalidInput& e) {
+    reader.fail(e.what());
+  }
+  return scenario;
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  require(in.good(), path.string() + ": cannot open");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path.string());
+}
+
+std::string scenario_to_json(const Scenario& scenario, int indent) { return detail::to_json(scenario).dump(indent); }
+
+}  // namespace crowdwalk::sim

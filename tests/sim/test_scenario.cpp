@@ -1,0 +1,144 @@
+// Scenario files: defaults, every section read through visit(), and exact error messages.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/sim/scenario.hpp"
+
+namespace crowdwalk::sim {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    (void)parse_scenario(yaml, "test.yaml");
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, EmptyFileGivesTheDefaults) {
+  const Scenario s = parse_scenario("", "empty.yaml");
+  EXPECT_DOUBLE_EQ(s.robot.com_height, 0.80);
+  EXPECT_DOUBLE_EQ(s.controller.horizon, 1.8);
+  EXPECT_DOUBLE_EQ(s.simulation.duration, 20.0);
+  EXPECT_EQ(s.reference_schedule().at(5.0), Vector2(0.5, 0.0));
+  EXPECT_EQ(s.source, "empty.yaml");
+}
+
+TEST(Scenario, ReadsEveryKindOfField) {
+  const Scenario s = parse_scenario(R"(
+robot:
+  sampling_period: 0.05
+  step_duration: 0.6
+  leg_polygon_sides: 12
+controller:
+  horizon: 2.0
+  warm_start: cold
+  solver:
+    least_norm: false
+    iteration_limit_per_row: 7
+simulation:
+  duration: 4.5
+  seed: 18446744073709551615
+  first_support: left
+  stand_when_stopped: false
+  reference_velocity:
+    - {time: 0, velocity: [0.3, 0]}
+    - {time: 2, velocity: [0, 0.3], interpolation: polar}
+)",
+                                    "ok.yaml");
+  EXPECT_DOUBLE_EQ(s.robot.sampling_period, 0.05);
+  EXPECT_EQ(s.robot.leg_polygon_sides, 12);
+  EXPECT_EQ(s.controller.warm_start, walking::WarmStartMode::kCold);
+  EXPECT_FALSE(s.controller.solver.least_norm);
+  EXPECT_EQ(s.controller.solver.iteration_limit_per_row, 7);
+  EXPECT_EQ(s.simulation.seed, 18446744073709551615ULL);
+  EXPECT_EQ(s.simulation.first_support, walking::Side::kLeft);
+  EXPECT_FALSE(s.simulation.stand_when_stopped);
+  ASSERT_EQ(s.simulation.reference_velocity.size(), 2u);
+  EXPECT_EQ(s.simulation.reference_velocity[1].interpolation, Interpolation::kPolar);
+  EXPECT_NEAR((s.reference_schedule().at(1.0) - Vector2(0.3 / std::sqrt(2.0), 0.3 / std::sqrt(2.0))).norm(), 0.0,
+              1e-12);
+  EXPECT_EQ(s.simulation.num_cycles(s.robot), 90);
+}
+
+TEST(Scenario, UnknownKeysAreErrors) {
+  EXPECT_EQ(error_of("crowd: {}\n"), "test.yaml: unknown key 'crowd' (expected one of: robot, controller, simulation)");
+  EXPECT_EQ(error_of("robot:\n  foo: 1\n"),
+            "test.yaml: unknown key 'robot.foo' (expected one of: com_height, gravity, foot_length, foot_width, "
+            "leg_length, feet_separation, max_feet_separation, max_step_length, leg_polygon_sides, step_duration, "
+            "sampling_period)");
+  EXPECT_EQ(error_of("controller:\n  solver:\n    tolerance: 1\n"),
+            "test.yaml: unknown key 'controller.solver.tolerance' (expected one of: feasibility_tolerance, "
+            "dual_tolerance, rank_tolerance, step_regularization, least_norm, iteration_limit_per_row, "
+            "degenerate_steps_before_bland, refactorization_period)");
+  EXPECT_EQ(error_of("simulation:\n  reference_velocity:\n    - {time: 0, velocity: [0.5, 0], speed: 1}\n"),
+            "test.yaml: unknown key 'simulation.reference_velocity[0].speed' (expected one of: time, velocity, "
+            "interpolation)");
+}
+
+TEST(Scenario, WrongTypesNameTheKeyAndTheExpectedValue) {
+  EXPECT_EQ(error_of("robot:\n  com_height: tall\n"), "test.yaml: robot.com_height: expected a number, got 'tall'");
+  EXPECT_EQ(error_of("robot:\n  com_height:\n"), "test.yaml: robot.com_height: expected a number, got nothing");
+  EXPECT_EQ(error_of("robot:\n  leg_polygon_sides: 8.5\n"),
+            "test.yaml: robot.leg_polygon_sides: expected an integer, got '8.5'");
+  EXPECT_EQ(error_of("robot: [1, 2]\n"), "test.yaml: robot: expected a map, got a list");
+  EXPECT_EQ(error_of("controller:\n  reference_velocity: [0.5]\n"),
+            "test.yaml: controller.reference_velocity: expected a list of two numbers [x, y], got a list");
+  EXPECT_EQ(error_of("controller:\n  warm_start: hot\n"),
+            "test.yaml: controller.warm_start: expected one of cold, shifted_solution, shifted_working_set, got 'hot'");
+  EXPECT_EQ(error_of("simulation:\n  stand_when_stopped: 1\n"),
+            "test.yaml: simulation.stand_when_stopped: expected true or false, got '1'");
+  EXPECT_EQ(error_of("simulation:\n  first_support: middle\n"),
+            "test.yaml: simulation.first_support: expected left or right, got 'middle'");
+  EXPECT_EQ(error_of("simulation:\n  seed: -3\n"), "test.yaml: simulation.seed: expected an integer >= 0, got '-3'");
+  EXPECT_EQ(error_of("simulation:\n  reference_velocity:\n    - {velocity: [0.5, 0]}\n"),
+            "test.yaml: simulation.reference_velocity[0].time: expected a number, got nothing");
+  EXPECT_EQ(error_of("- 1\n- 2\n"), "test.yaml: the file: expected a map, got a list");
+  EXPECT_EQ(error_of("robot: {com_height: [\n").rfind("test.yaml: not valid YAML: line ", 0), 0u);
+}
+
+TEST(Scenario, ImpossibleValuesNameTheKey) {
+  EXPECT_EQ(error_of("robot:\n  sampling_period: -1\n"),
+            "test.yaml: robot.sampling_period: expected a number > 0, got -1");
+  EXPECT_EQ(error_of("robot:\n  sampling_period: 0\n"),
+            "test.yaml: robot.sampling_period: expected a number > 0, got 0");
+  EXPECT_EQ(error_of("controller:\n  horizon: 1.85\n"),
+            "test.yaml: controller.horizon: expected a multiple of robot.sampling_period (0.1), got 1.85");
+  EXPECT_EQ(error_of("robot:\n  foot_length: -0.24\n"),
+            "test.yaml: robot.foot_length: expected a number > 0, got -0.24");
+  EXPECT_EQ(error_of("robot:\n  max_feet_separation: 0.1\n"),
+            "test.yaml: robot.max_feet_separation: expected a number >= robot.feet_separation (0.2), got 0.1");
+  EXPECT_EQ(error_of("simulation:\n  duration: 2.05\n"),
+            "test.yaml: simulation.duration: expected a multiple of robot.sampling_period (0.1), got 2.05");
+  EXPECT_EQ(error_of("simulation:\n  reference_velocity:\n    - {time: 3, velocity: [0.5, 0]}\n    - {time: 1, "
+                     "velocity: [0, 0]}\n"),
+            "test.yaml: simulation.reference_velocity[1].time: expected a time >= the previous keyframe's (3), got 1");
+  EXPECT_EQ(error_of("controller:\n  reference_velocity: [0.5, 0]\nsimulation:\n  reference_velocity:\n    - {time: "
+                     "0, velocity: [0.5, 0]}\n"),
+            "test.yaml: simulation.reference_velocity: expected either controller.reference_velocity (a constant) "
+            "or simulation.reference_velocity (a schedule), got both");
+  EXPECT_EQ(
+      error_of("controller:\n  solver:\n    feasibility_tolerance: -1\n"),
+      "test.yaml: controller.solver: lexls::Settings::feasibility_tolerance: expected a finite number > 0, got -1");
+}
+
+TEST(Scenario, JsonListsEveryField) {
+  const Scenario s = parse_scenario("simulation:\n  seed: 5\n", "x.yaml");
+  const auto j = nlohmann::json::parse(scenario_to_json(s));
+  EXPECT_EQ(j["robot"].size(), 11u);
+  EXPECT_EQ(j["controller"]["solver"].size(), 8u);
+  EXPECT_EQ(j["simulation"]["seed"], 5);
+  EXPECT_EQ(j["controller"]["warm_start"], "shifted_working_set");
+  EXPECT_EQ(j["controller"]["reference_velocity"][0], 0.5);
+  // JSON is YAML: reading it back gives the same scenario (an empty schedule means the constant
+  // controller.reference_velocity).
+  const Scenario back = parse_scenario(j.dump(), "back.yaml");
+  EXPECT_EQ(scenario_to_json(back), scenario_to_json(s));
+}
+
+}  // namespace
+}  // namespace crowdwalk::sim
