@@ -1,0 +1,23 @@
+// The level layouts of the paper's three hierarchies (§IV, formulation §5) over the blocks
+// F, C, S_N, O: which block (or which per-sample part C_i, F_i) goes to which priority level.
+#pragma once
+
+#include "crowdwalk/core/types.hpp"
+#include "crowdwalk/walking/level_layout.hpp"
+
+namespace crowdwalk::strategies {
+
+/// Hierarchy 1 (§IV-A, B): level 1 {F_1..N, C_1..N, S_N}; level 2 {O}. 2 levels; valid for any
+/// horizon N′ (every part of F and C is taken).
+[[nodiscard]] walking::LevelLayout hierarchy1_layout();
+
+/// Hierarchy 2 (§IV-C), read literally: level 1 {F_1..N}; level i+1 {C_i} for i = 1..N;
+/// level N+2 {S_N}; level N+3 {O}. N+3 levels (21 for N = 18; the paper counts 20).
+/// Throws crowdwalk::InvalidInput when num_samples < 1.
+[[nodiscard]] walking::LevelLayout hierarchy2_layout(Index num_samples);
+
+/// Hierarchy 3 (§IV-C): level i {F_i, C_i} for i = 1..N; level N+1 {S_N}; level N+2 {O}.
+/// N+2 levels (20 for N = 18). Throws crowdwalk::InvalidInput when num_samples < 1.
+[[nodiscard]] walking::LevelLayout hierarchy3_layout(Index num_samples);
+
+}  // namespace crowdwalk::strategies

@@ -1,0 +1,65 @@
+// The common machinery of the built-in strategies: a CrowdPlanner, the plan being followed, and
+// the Decision written each cycle (the strategies differ only in their rules).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "crowdwalk/strategies/strategy.hpp"
+
+namespace crowdwalk::strategies {
+
+class PlanningStrategy : public Strategy {
+ public:
+  [[nodiscard]] std::string_view name() const override { return name_; }
+  [[nodiscard]] const walking::LevelLayout& layout() const override { return layout_; }
+  [[nodiscard]] const CrowdPlanner& planner() const override { return planner_; }
+  [[nodiscard]] const StrategySettings& settings() const override { return planner_.settings(); }
+  void reset() override;
+
+  /// The plan the robot follows (the last one applied), if any.
+  [[nodiscard]] const walking::Plan* followed_plan() const { return has_followed_ ? &followed_ : nullptr; }
+
+ protected:
+  PlanningStrategy(std::string name, const walking::RobotSettings& robot, const walking::ControllerSettings& controller,
+                   const StrategySettings& settings, walking::LevelLayout layout);
+
+  /// Clears the decision of the last cycle (keeps storage).
+  void begin_cycle();
+  /// Forgets the controller's warm start (after a change of gait, e.g. from a standing state).
+  void restart_planner();
+  /// planner().plan(...) over N′ samples with the followed plan as reference when `with_reference`;
+  /// adds the solve to the decision's counters; the first solve of a cycle sets its report.
+  const walking::Plan& solve(const walking::RobotState& state, const CycleInput& input, Index num_samples,
+                             bool with_reference);
+  /// Adopts `plan` (made this cycle from `state`): it becomes the followed plan; command kWalk or
+  /// kResume with its first jerk; the decision's report becomes this plan's.
+  void adopt(const walking::Plan& plan, const walking::RobotState& state, Command command);
+  /// Applies `plan` (made this cycle from `state`) without storing it: command kWalk with its first
+  /// jerk (a best effort when no safe plan exists at all).
+  void apply_unstored(const walking::Plan& plan, const walking::RobotState& state);
+  /// Samples of the followed plan left at absolute sample k (0 when none or consumed).
+  [[nodiscard]] Index remaining(Index k) const;
+  /// Applies the followed plan's jerk of absolute sample state.sample (precondition: remaining > 0).
+  void follow(const walking::RobotState& state);
+  /// Command kStand; the followed plan is dropped.
+  void stand();
+
+  /// True when level 1 is satisfied and the solver did not break down.
+  [[nodiscard]] static bool level1_safe(const walking::Plan& plan);
+  /// True when every level but the last (O) is satisfied.
+  [[nodiscard]] static bool constraints_satisfied(const walking::Plan& plan);
+
+  Decision decision_;
+
+ private:
+  void report(const walking::Plan& plan);
+
+  std::string name_;
+  walking::LevelLayout layout_;
+  CrowdPlanner planner_;
+  walking::Plan followed_;
+  bool has_followed_ = false;
+};
+
+}  // namespace crowdwalk::strategies

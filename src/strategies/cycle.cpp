@@ -1,0 +1,49 @@
+#include "crowdwalk/strategies/cycle.hpp"
+
+#include <stdexcept>
+
+namespace crowdwalk::strategies {
+
+std::string_view to_string(Command command) {
+  switch (command) {
+    case Command::kWalk: return "walk";
+    case Command::kStand: return "stand";
+    case Command::kResume: return "resume";
+  }
+  return "unknown";
+}
+
+CycleInput make_cycle_input(const walking::Plant& plant, std::span<const crowd::PerceivedPerson> people,
+                            const Vector2& reference_velocity) {
+  CycleInput input;
+  input.state = plant.state();
+  input.standing = plant.standing();
+  if (input.standing) {
+    walking::Plant resumed = plant;
+    resumed.resume();
+    input.resume_state = resumed.state();
+  }
+  input.people = people;
+  input.reference_velocity = reference_velocity;
+  return input;
+}
+
+void apply(const Decision& decision, walking::Plant& plant) {
+  switch (decision.command) {
+    case Command::kWalk:
+      if (plant.standing()) throw std::logic_error("strategies::apply: command 'walk' while the plant is standing");
+      plant.advance(decision.jerk, decision.landing);
+      return;
+    case Command::kStand:
+      if (!plant.standing()) plant.stand(decision.stand_on_both_feet);
+      plant.advance_standing();
+      return;
+    case Command::kResume:
+      if (!plant.standing()) throw std::logic_error("strategies::apply: command 'resume' while the plant is walking");
+      plant.resume();
+      plant.advance(decision.jerk, decision.landing);
+      return;
+  }
+}
+
+}  // namespace crowdwalk::strategies

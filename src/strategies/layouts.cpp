@@ -1,0 +1,43 @@
+#include "crowdwalk/strategies/layouts.hpp"
+
+#include <string>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/strategies/collision_block.hpp"
+
+namespace crowdwalk::strategies {
+
+using walking::LevelEntry;
+using walking::LevelLayout;
+
+LevelLayout hierarchy1_layout() {
+  LevelLayout layout;
+  layout.levels = {{LevelEntry{walking::kFeasibilityBlockName}, LevelEntry{kCollisionBlockName},
+                    LevelEntry{walking::kStopBlockName}},
+                   {LevelEntry{walking::kObjectiveBlockName}}};
+  return layout;
+}
+
+LevelLayout hierarchy2_layout(Index num_samples) {
+  require(num_samples >= 1, "hierarchy2_layout: num_samples: expected >= 1, got " + std::to_string(num_samples));
+  LevelLayout layout;
+  layout.levels.push_back({LevelEntry{walking::kFeasibilityBlockName}});
+  for (Index i = 1; i <= num_samples; ++i) layout.levels.push_back({LevelEntry{kCollisionBlockName, i - 1, 1}});
+  layout.levels.push_back({LevelEntry{walking::kStopBlockName}});
+  layout.levels.push_back({LevelEntry{walking::kObjectiveBlockName}});
+  return layout;
+}
+
+LevelLayout hierarchy3_layout(Index num_samples) {
+  require(num_samples >= 1, "hierarchy3_layout: num_samples: expected >= 1, got " + std::to_string(num_samples));
+  LevelLayout layout;
+  for (Index i = 1; i <= num_samples; ++i) {
+    layout.levels.push_back(
+        {LevelEntry{walking::kFeasibilityBlockName, i - 1, 1}, LevelEntry{kCollisionBlockName, i - 1, 1}});
+  }
+  layout.levels.push_back({LevelEntry{walking::kStopBlockName}});
+  layout.levels.push_back({LevelEntry{walking::kObjectiveBlockName}});
+  return layout;
+}
+
+}  // namespace crowdwalk::strategies

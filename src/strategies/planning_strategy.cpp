@@ -1,0 +1,153 @@
+#include "crowdwalk/strategies/planning_strategy.hpp"
+
+#include <algorithm>
+#include <utility>
+
+namespace crowdwalk::strategies {
+namespace {
+
+// The plan's footstep that supports from absolute sample k + 1 (it lands at the end of this
+// cycle); without one, the swing foot's lift-off place (the plant ignores it unless a single
+// support period ends).
+walking::Foot landing_of(const walking::Plan& plan, const walking::RobotState& state) {
+  const Index next = state.sample + 1;
+  for (const walking::PlannedFootstep& f : plan.footsteps) {
+    if (f.absolute_first_sample == next) return f.foot;
+  }
+  const walking::GaitState& gait = state.gait;
+  if (gait.support == walking::Support::kDouble) return gait.foot(walking::other(gait.first_support));
+  return gait.foot(gait.support == walking::Support::kLeft ? walking::Side::kRight : walking::Side::kLeft);
+}
+
+StrategySettings named(StrategySettings settings, const std::string& name) {
+  settings.name = name;
+  return settings;
+}
+
+}  // namespace
+
+PlanningStrategy::PlanningStrategy(std::string name, const walking::RobotSettings& robot,
+                                   const walking::ControllerSettings& controller, const StrategySettings& settings,
+                                   walking::LevelLayout layout)
+    : name_(std::move(name)), layout_(std::move(layout)), planner_(robot, controller, named(settings, name_), layout_) {
+  decision_.level_satisfied.reserve(layout_.levels.size());
+  decision_.level_violation_sq.setZero(static_cast<Index>(layout_.levels.size()));
+}
+
+void PlanningStrategy::reset() {
+  planner_.reset();
+  has_followed_ = false;
+  begin_cycle();
+}
+
+void PlanningStrategy::begin_cycle() {
+  Decision& d = decision_;
+  d.command = Command::kStand;
+  d.jerk.setZero();
+  d.landing = walking::Foot{};
+  d.stand_on_both_feet = false;
+  d.alarm = false;
+  d.following_stored_plan = false;
+  d.plan = nullptr;
+  d.plan_offset = 0;
+  d.horizon = 0;
+  d.solves = 0;
+  d.solved_horizon = 0;
+  d.level_satisfied.clear();
+  d.level_violation_sq.setZero();
+  d.info = lexls::Info{};
+  d.iterations = 0;
+  d.solve_time_us = 0.0;
+  d.build_time_us = 0.0;
+}
+
+void PlanningStrategy::restart_planner() { planner_.reset(); }
+
+const walking::Plan& PlanningStrategy::solve(const walking::RobotState& state, const CycleInput& input,
+                                             Index num_samples, bool with_reference) {
+  const walking::Plan& plan = planner_.plan(state, input.reference_velocity, input.people, num_samples,
+                                            with_reference ? followed_plan() : nullptr);
+  Decision& d = decision_;
+  ++d.solves;
+  d.iterations += plan.info.iterations;
+  d.solve_time_us += plan.info.solve_time_us;
+  d.build_time_us += plan.build_time_us;
+  if (d.solves == 1) report(plan);
+  return plan;
+}
+
+void PlanningStrategy::report(const walking::Plan& plan) {
+  Decision& d = decision_;
+  d.solved_horizon = plan.num_samples;
+  d.level_satisfied.assign(plan.level_satisfied.begin(), plan.level_satisfied.end());
+  d.level_violation_sq = plan.level_violation_sq;
+  d.info = plan.info;
+}
+
+void PlanningStrategy::adopt(const walking::Plan& plan, const walking::RobotState& state, Command command) {
+  followed_ = plan;
+  has_followed_ = true;
+  report(followed_);
+  Decision& d = decision_;
+  d.command = command;
+  d.jerk = followed_.jerk.row(0).transpose();
+  d.landing = landing_of(followed_, state);
+  d.plan = &followed_;
+  d.plan_offset = 0;
+  d.horizon = followed_.num_samples;
+  d.following_stored_plan = false;
+}
+
+void PlanningStrategy::apply_unstored(const walking::Plan& plan, const walking::RobotState& state) {
+  Decision& d = decision_;
+  d.command = Command::kWalk;
+  d.jerk = plan.jerk.row(0).transpose();
+  d.landing = landing_of(plan, state);
+  d.plan = &plan;
+  d.plan_offset = 0;
+  d.horizon = plan.num_samples;
+  d.following_stored_plan = false;
+}
+
+Index PlanningStrategy::remaining(Index k) const {
+  if (!has_followed_ || k < followed_.absolute_sample) return 0;
+  return std::max<Index>(0, followed_.num_samples - (k - followed_.absolute_sample));
+}
+
+void PlanningStrategy::follow(const walking::RobotState& state) {
+  const Index offset = state.sample - followed_.absolute_sample;
+  Decision& d = decision_;
+  d.command = Command::kWalk;
+  d.jerk = followed_.jerk.row(offset).transpose();
+  d.landing = landing_of(followed_, state);
+  d.plan = &followed_;
+  d.plan_offset = offset;
+  d.horizon = followed_.num_samples - offset;
+  d.following_stored_plan = true;
+}
+
+void PlanningStrategy::stand() {
+  Decision& d = decision_;
+  d.command = Command::kStand;
+  d.stand_on_both_feet = false;
+  d.plan = nullptr;
+  d.plan_offset = 0;
+  d.horizon = 0;
+  d.following_stored_plan = false;
+  has_followed_ = false;
+}
+
+bool PlanningStrategy::level1_safe(const walking::Plan& plan) {
+  return plan.status() != lexls::Status::kNumericalFailure && !plan.level_satisfied.empty() && plan.satisfied(0);
+}
+
+bool PlanningStrategy::constraints_satisfied(const walking::Plan& plan) {
+  if (plan.status() == lexls::Status::kNumericalFailure) return false;
+  const auto levels = static_cast<Index>(plan.level_satisfied.size());
+  for (Index j = 0; j + 1 < levels; ++j) {
+    if (!plan.satisfied(j)) return false;
+  }
+  return true;
+}
+
+}  // namespace crowdwalk::strategies
