@@ -106,7 +106,8 @@ struct Solver::Workspace {
   Vector house;                    // (n + 1) scratch of householder_r
   bool d_stale = false;
   Index polish_rounds = 0;         // re-anchorings of the regularization in this level
-  static constexpr Index kPolishRounds = 3;            // R changed in a way that d was not carried along
+  double eps_restore = 0.0;        // the level's ε while a polishing round runs without it
+  static constexpr Index kPolishRounds = 2;            // R changed in a way that d was not carried along
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved    // the last level fixed x: nothing is left for min ‖x‖²
   double eps = 0.0;                // step regularization of the current level
 
@@ -306,7 +307,7 @@ struct Solver::Workspace {
     R.row(old_r).head(old_r).setZero();
     ++info.factorization_updates;
     d_stale = true;
-    return true;
+    return factor_well_conditioned();
   }
 
   // Removes objective row i from R (RᵀR −= u uᵀ with u = Zᵀ a_i), by the LINPACK downdate.
@@ -375,21 +376,23 @@ struct Solver::Workspace {
     const Index count = k;
     Q.topLeftCorner(n, n).setIdentity();
     k = 0;
-    // Re-add in the same order; a row that became dependent (drift) is made implicit.
-    Index kept = 0;
-    for (Index c = 0; c < count; ++c) {
-      const Index i = active_row[static_cast<std::size_t>(c)];
-      // hard_add writes active_row[k]; k ≤ c so reading ahead stays valid.
-      if (hard_add(i, false)) {
-        ++kept;
-      } else if (status[static_cast<std::size_t>(i)] == Row::kHardEquality) {
-        status[static_cast<std::size_t>(i)] = Row::kImplicitEquality;
-        implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
-      } else {
-        status[static_cast<std::size_t>(i)] = Row::kInactive;
+    // Re-add equalities first, then inequalities: an equality found dependent then depends on
+    // equalities alone (redundant for good); a dependent inequality becomes inactive.
+    for (Index c = 0; c < count; ++c) breakpoints[static_cast<std::size_t>(c)].second = active_row[static_cast<std::size_t>(c)];
+    for (int pass = 0; pass < 2; ++pass) {
+      for (Index c = 0; c < count; ++c) {
+        const Index i = breakpoints[static_cast<std::size_t>(c)].second;
+        const bool equality = status[static_cast<std::size_t>(i)] == Row::kHardEquality;
+        if (equality != (pass == 0)) continue;
+        if (hard_add(i, false)) continue;
+        if (equality) {
+          status[static_cast<std::size_t>(i)] = Row::kImplicitEquality;
+          implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
+        } else {
+          status[static_cast<std::size_t>(i)] = Row::kInactive;
+        }
       }
     }
-    (void)kept;
     ++info.refactorizations;
     updates_since_refactor = 0;
     r_valid = false;
@@ -450,6 +453,16 @@ struct Solver::Workspace {
       R.col(c).head(c + 1) = M.col(c).head(c + 1);
       d[c] = M(c, cols);
     }
+  }
+
+  // max |R_cc| / min |R_cc|: a cheap estimate of the condition of the level's factor. The
+  // semi-normal updates (appending a column, recomputing d) square it, so they are used only
+  // while it is moderate; otherwise R and d are rebuilt by orthogonal transformations.
+  [[nodiscard]] bool factor_well_conditioned() const {
+    const Index rr = r();
+    if (rr == 0) return true;
+    const auto diag = R.diagonal().head(rr).cwiseAbs();
+    return diag.minCoeff() > 1e-6 * diag.maxCoeff();
   }
 
   // True when the level's least-squares optimum on the current free space is unique (no
@@ -541,6 +554,7 @@ struct Solver::Workspace {
         if (least_norm) {
           z.head(rr).noalias() = -(Q.block(0, k, n, rr).transpose() * x.head(n));
         } else {
+          if (d_stale && !factor_well_conditioned()) r_valid = false;
           if (!r_valid) rebuild_r(begin, end);
           if (d_stale) recompute_d();
           solve_step();
@@ -651,9 +665,28 @@ struct Solver::Workspace {
         // re-anchor at x and take the step again, so that directions the level barely sees
         // (singular values near ε) still reach the exact optimum. A few rounds suffice: each
         // one removes the bias on every direction whose singular value exceeds ε.
-        if (least_norm || eps == 0.0 || polish_rounds >= kPolishRounds || rr == 0) return Status::kSolved;
+        if (least_norm || settings->step_regularization == 0.0 || polish_rounds >= kPolishRounds || rr == 0) {
+          if (polish_rounds > 0) eps = eps_restore;
+          return Status::kSolved;
+        }
         ++polish_rounds;
-        recompute_d();
+        // Rebuilt by orthogonal transformations (d exact, anchored at x); the first round
+        // without regularization when the level's rows alone give a well-conditioned factor,
+        // so that the step lands on the exact optimum of this active set.
+        const double eps_level = eps;
+        if (polish_rounds == 1) {
+          eps = 0.0;
+          rebuild_r(begin, end);
+          const auto diag = R.diagonal().head(rr).cwiseAbs();
+          if (!(diag.minCoeff() > 1e-10 * diag.maxCoeff())) {
+            eps = eps_level;
+            r_valid = false;
+          }
+          eps_restore = eps_level;
+        } else {
+          eps = eps_restore;
+          r_valid = false;
+        }
         continue;
       }
       ++info.iterations;

@@ -19,7 +19,7 @@ struct Settings {
   /// largest row norm of the level: keeps the step defined on rank-deficient levels. Its bias on
   /// a level's optimum is of order ε² relative. 0 disables it (rank deficiency inside a level is
   /// then resolved by the basic solution of a pivoted factorization).
-  double step_regularization = 1e-14;
+  double step_regularization = 1e-10;
   /// After the last level, spend the freedom that remains on min ‖x‖² (an implicit final
   /// least-norm level that respects every inequality), so that x is unique.
   bool least_norm = true;
