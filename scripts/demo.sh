@@ -1,8 +1,37 @@
 #!/usr/bin/env bash
-# The main job: what `./quickstart.sh demo` runs after building. Uses only files in the repository.
+# The main job: what `./quickstart.sh demo` runs after building. Uses only files in the repository;
+# outputs go under the build folder. A step whose sub-command or input is not in this checkout
+# yet is skipped with a message (the project is still growing), not failed.
+#   scripts/demo.sh BUILD_DIR
 set -euo pipefail
 build=$1
 here=$(cd "$(dirname "$0")/.." && pwd)
 exe="$build/apps/crowdwalk/crowdwalk"
-echo "== crowdwalk solve examples/walking_mpc_example.dat"
-"$exe" solve "$here/examples/walking_mpc_example.dat"
+[ -x "$exe" ] || { echo "demo: $exe not found (build first: ./quickstart.sh build)" >&2; exit 1; }
+
+has_command() { "$exe" --help 2>/dev/null | grep -qE "^ +$1( |$)"; }
+ran=0
+
+scenario="$here/scenarios/walk-alone.yaml"
+if has_command run && [ -f "$scenario" ]; then
+  out="$build/demo/walk-alone"
+  echo "== crowdwalk run scenarios/walk-alone.yaml --out $out"
+  "$exe" run "$scenario" --out "$out"
+  ran=$((ran + 1))
+else
+  echo "== skipped: crowdwalk run scenarios/walk-alone.yaml (the 'run' sub-command or the scenario is not in this checkout yet)"
+fi
+
+example="$here/examples/walking_mpc_example.dat"
+if [ -f "$example" ]; then
+  echo "== crowdwalk solve examples/walking_mpc_example.dat"
+  "$exe" solve "$example"
+  ran=$((ran + 1))
+else
+  echo "== skipped: crowdwalk solve examples/walking_mpc_example.dat (the example hierarchy is not in this checkout yet)"
+fi
+
+if ((ran == 0)); then
+  echo "== nothing to demonstrate yet beyond the build; the program's sub-commands:"
+  "$exe" --help
+fi

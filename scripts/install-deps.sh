@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages crowdwalk needs that are missing (as root; a no-op when all
-# are present). The list is the single source of what the project needs beyond a base system.
+# are present). The list is the single source of what the project needs beyond a base system:
+# checked on a minimal debootstrap of bookworm (doc/fresh-machine.md), where it is enough to
+# build, test and run the demo. No Python is needed for any of these.
 set -euo pipefail
 packages=(
-  build-essential cmake
+  build-essential cmake                         # g++ 12, make, CMake 3.25 (with ctest)
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev                 # tests and benchmarks (both built by default)
+  chromium                                      # headless browser for the viewer's page test (tests/viewer)
 )
 missing=()
 for p in "${packages[@]}"; do
@@ -17,7 +20,9 @@ if ((${#missing[@]})); then
     echo "crowdwalk: run as root (or install them yourself): apt-get install ${missing[*]}" >&2
     exit 1
   fi
+  echo "crowdwalk: (apt-get update and install; a few minutes on a fresh machine)" >&2
   export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
+  apt-get update -qq || { echo "crowdwalk: apt-get update failed: check /etc/apt/sources.list and the network" >&2; exit 1; }
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+  echo "crowdwalk: Debian packages installed" >&2
 fi

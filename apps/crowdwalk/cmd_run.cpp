@@ -1,7 +1,9 @@
-// crowdwalk run SCENARIO --out DIR: run one scenario (the robot alone for now) and write
-// DIR/trace.csv and DIR/summary.json atomically; print a short summary.
+// crowdwalk run SCENARIO --out DIR [--strategy NAME] [--seed K]: run one scenario and write
+// DIR/trace.csv, DIR/summary.json, DIR/people.csv and DIR/plan.csv atomically; print a short summary.
 #include <cstdio>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -11,6 +13,8 @@
 #include "crowdwalk/sim/run_output.hpp"
 #include "crowdwalk/sim/scenario.hpp"
 #include "crowdwalk/sim/simulation.hpp"
+#include "crowdwalk/strategies/registry.hpp"
+#include "viewer/viewer_page.hpp"
 
 namespace crowdwalk::app {
 namespace {
@@ -19,10 +23,30 @@ struct RunOptions {
   std::string scenario;
   std::string out;
   std::vector<std::string> dump;  // {CYCLE, FILE}
+  std::string html;               // --html FILE: the replay page (doc/viewer.md)
+  std::string strategy;           // --strategy NAME: overrides the file's strategy.name
+  std::optional<std::uint64_t> seed;  // --seed K: overrides simulation.seed
+  bool no_viewer_data = false;
 };
+
+}  // namespace
+
+void apply_run_overrides(sim::Scenario& scenario, const std::string& strategy, std::optional<std::uint64_t> seed) {
+  if (!strategy.empty()) {
+    if (strategies::find_strategy(strategy) == nullptr) {
+      throw InvalidInput("--strategy: expected one of " + strategies::strategy_names() + ", got '" + strategy + "'");
+    }
+    scenario.strategy.name = strategy;
+    scenario.use_strategy = true;
+  }
+  if (seed) scenario.simulation.seed = *seed;
+}
+
+namespace {
 
 void run_scenario(const RunOptions& options) {
   sim::Scenario scenario = sim::load_scenario(options.scenario);
+  apply_run_overrides(scenario, options.strategy, options.seed);
   long long dump_cycle = -1;
   if (!options.dump.empty()) {
     const std::string& text = options.dump[0];
@@ -44,11 +68,29 @@ void run_scenario(const RunOptions& options) {
     dumped = true;
   };
   const sim::RunResult result = simulation.run(options.dump.empty() ? sim::CycleObserver{} : observer);
-  sim::write_run(options.out, scenario, result);
+  sim::write_run(options.out, scenario, result, !options.no_viewer_data);
+  if (!options.html.empty()) static_cast<void>(viewer::write_viewer_page(options.out, options.html));
 
   const sim::RunSummary& s = result.summary;
   std::printf("%s: %s at t = %.1f s (%td cycles, %td steps)\n", options.scenario.c_str(),
               std::string(sim::to_string(s.outcome)).c_str(), s.end_time, s.cycles, s.steps);
+  std::printf("strategy %s, seed %llu, crowd: %s (%td people)\n", s.strategy.empty() ? "none" : s.strategy.c_str(),
+              static_cast<unsigned long long>(s.seed), std::string(sim::to_string(scenario.crowd.source)).c_str(),
+              s.crowd_size);
+  if (s.failure_type != sim::FailureType::kNone) {
+    std::printf("failure: %s at t = %.1f s", std::string(sim::to_string(s.failure_type)).c_str(), *s.failure_time);
+    if (s.collided_person) {
+      std::printf(" with person %td (robot velocity toward the person %.3f m/s, person's %.3f m/s)", *s.collided_person,
+                  *s.collision_robot_velocity, *s.collision_person_velocity);
+    }
+    std::printf("; anticipation time %.1f s\n", s.anticipation_time);
+  }
+  if (s.first_alarm_time) {
+    std::printf("first alarm at t = %.1f s (%td alarm cycles%s)\n", *s.first_alarm_time, s.alarm_cycles,
+                s.false_alarm ? ", a false alarm" : "");
+  } else {
+    std::printf("no alarm\n");
+  }
   std::printf("mean CoM velocity after %.1f s: (%.3f, %.3f) m/s; max CoP violation %.2e m, max leg excess %.2e m\n",
               scenario.simulation.velocity_average_start, s.mean_velocity.x(), s.mean_velocity.y(), s.max_cop_violation,
               s.max_leg_excess);
@@ -61,6 +103,7 @@ void run_scenario(const RunOptions& options) {
   std::printf("solve time: median %.0f us, p95 %.0f us, max %.0f us; iterations median %.0f, max %td\n",
               s.solve_time_median_us, s.solve_time_p95_us, s.solve_time_max_us, s.iterations_median, s.iterations_max);
   std::string written = options.out + "/trace.csv and " + options.out + "/summary.json";
+  if (!options.no_viewer_data) written += " (and people.csv, plan.csv)";
   if (dumped) written += "; the hierarchy of cycle " + options.dump[0] + " to " + options.dump[1];
   std::printf("wrote %s\n", written.c_str());
   if (!options.dump.empty() && !dumped) {
@@ -80,6 +123,13 @@ void add_run_command(CLI::App& app) {
                   "Also write the hierarchy of control cycle CYCLE (0-based) to FILE in LexLS format")
       ->expected(2)
       ->type_name("CYCLE FILE");
+  cmd->add_option("--html", options->html, "Also write the replay page of the run to FILE (doc/viewer.md)");
+  cmd->add_option("--strategy", options->strategy,
+                  "Safe-navigation strategy (overrides strategy.name, and uses a strategy): " +
+                      strategies::strategy_names());
+  cmd->add_option("--seed", options->seed, "Seed of the run (overrides simulation.seed): perception errors, and the "
+                                           "crowd when it is generated without crowd.seed");
+  cmd->add_flag("--no-viewer-data", options->no_viewer_data, "Do not write people.csv and plan.csv");
   cmd->callback([options] { run_scenario(*options); });
 }
 

@@ -12,6 +12,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   crowdwalk::app::add_solve_command(app);
   crowdwalk::app::add_run_command(app);
+  crowdwalk::app::add_compare_command(app);
+  crowdwalk::app::add_view_command(app);
+  crowdwalk::app::add_sweep_command(app);
+  crowdwalk::app::add_merge_command(app);
+  crowdwalk::app::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <ostream>
@@ -20,7 +21,8 @@ using walking::format_number;
 const std::string& trace_header() {
   static const std::string header =
       "t,com_x,com_y,com_vx,com_vy,com_ax,com_ay,cop_x,cop_y,foot_x,foot_y,support,status,iterations,"
-      "solve_time_us,levels_satisfied,mode,ref_vx,ref_vy,build_time_us,cop_violation,leg_excess";
+      "solve_time_us,levels_satisfied,mode,ref_vx,ref_vy,build_time_us,cop_violation,leg_excess,"
+      "alarm,perceived,following_stored_plan,horizon,solves,command,min_distance";
   return header;
 }
 
@@ -38,14 +40,80 @@ void write_trace_csv(std::ostream& out, const std::vector<CycleRecord>& records)
         << format_number(r.solve_time_us) << ',' << levels << ',' << walking::to_string(r.mode) << ','
         << format_number(r.reference_velocity.x()) << ',' << format_number(r.reference_velocity.y()) << ','
         << format_number(r.build_time_us) << ',' << format_number(r.cop_violation) << ',' << format_number(r.leg_excess)
-        << '\n';
+        << ',' << (r.alarm ? 1 : 0) << ',' << r.perceived << ',' << (r.following_stored_plan ? 1 : 0) << ','
+        << r.horizon << ',' << r.solves << ',' << strategies::to_string(r.command) << ','
+        << (std::isfinite(r.min_distance) ? format_number(r.min_distance) : std::string()) << '\n';
   }
 }
+
+const std::string& people_header() {
+  static const std::string header = "cycle,t,id,x,y,vx,vy,perceived,est_x,est_y,est_vx,est_vy,radius0,radius_rate";
+  return header;
+}
+
+void write_people_csv(std::ostream& out, const std::vector<PersonSample>& people, double sampling_period) {
+  out << people_header() << '\n';
+  for (const PersonSample& p : people) {
+    const double t = std::round(static_cast<double>(p.cycle) * sampling_period * 1e9) / 1e9;
+    out << p.cycle << ',' << format_number(t) << ',' << p.id << ',' << format_number(p.position.x()) << ','
+        << format_number(p.position.y()) << ',' << format_number(p.velocity.x()) << ','
+        << format_number(p.velocity.y()) << ',' << (p.perceived ? 1 : 0);
+    if (p.perceived) {
+      out << ',' << format_number(p.est_position.x()) << ',' << format_number(p.est_position.y()) << ','
+          << format_number(p.est_velocity.x()) << ',' << format_number(p.est_velocity.y()) << ','
+          << format_number(p.radius0) << ',' << format_number(p.radius_rate) << '\n';
+    } else {
+      out << ",,,,,,\n";
+    }
+  }
+}
+
+const std::string& plan_header() {
+  static const std::string header = "cycle,i,com_x,com_y,cop_x,cop_y";
+  return header;
+}
+
+void write_plan_csv(std::ostream& out, const std::vector<PlanSample>& plan) {
+  out << plan_header() << '\n';
+  for (const PlanSample& p : plan) {
+    out << p.cycle << ',' << p.i << ',' << format_number(p.com.x()) << ',' << format_number(p.com.y()) << ','
+        << format_number(p.cop.x()) << ',' << format_number(p.cop.y()) << '\n';
+  }
+}
+
+namespace {
+template <class T>
+nlohmann::ordered_json optional_json(const std::optional<T>& v) {
+  if (v) return *v;
+  return nullptr;
+}
+}  // namespace
 
 std::string summary_json(const Scenario& scenario, const RunSummary& s) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["scenario"] = scenario.source;
   j["outcome"] = std::string(to_string(s.outcome));
+  j["failure_type"] = std::string(to_string(s.failure_type));
+  j["failure_time"] = optional_json(s.failure_time);
+  j["first_alarm_time"] = optional_json(s.first_alarm_time);
+  j["anticipation_time"] = is_failure(s.outcome) ? nlohmann::ordered_json(s.anticipation_time) : nlohmann::ordered_json();
+  j["false_alarm"] = s.false_alarm;
+  j["alarm_cycles"] = s.alarm_cycles;
+  j["collided_person"] = optional_json(s.collided_person);
+  j["failure_person"] = optional_json(s.collided_person);  // the viewer's name (doc/viewer.md)
+  j["collision_robot_velocity"] = optional_json(s.collision_robot_velocity);
+  j["collision_person_velocity"] = optional_json(s.collision_person_velocity);
+  j["collision_distance"] = optional_json(s.collision_distance);
+  j["min_distance"] = std::isfinite(s.min_distance) ? nlohmann::ordered_json(s.min_distance) : nlohmann::ordered_json();
+  j["seed"] = s.seed;
+  j["strategy"] = s.strategy.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.strategy);
+  j["crowd"] = {{"source", std::string(to_string(scenario.crowd.source))},
+                {"file", scenario.crowd.source == CrowdKind::kFile ? nlohmann::ordered_json(scenario.crowd_path().string())
+                                                                   : nlohmann::ordered_json()},
+                {"seed", optional_json(s.crowd_seed)},
+                {"size", s.crowd_size}};
+  j["level_names"] = s.level_names;
+  j["final_com"] = {s.final_com.x(), s.final_com.y()};
   j["end_time"] = s.end_time;
   j["cycles"] = s.cycles;
   j["solves"] = s.solves;
@@ -87,7 +155,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   }
 }
 
-void write_run(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result) {
+void write_run(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result, bool viewer_data) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InvalidInput(dir.string() + ": cannot create the output folder (" + ec.message() + ")");
@@ -96,6 +164,15 @@ void write_run(const std::filesystem::path& dir, const Scenario& scenario, const
   const std::string summary = summary_json(scenario, result.summary);
   write_file_atomically(dir / "trace.csv", trace.str());
   write_file_atomically(dir / "summary.json", summary);
+  if (!viewer_data) return;
+  if (!result.people.empty()) {
+    std::ostringstream people;
+    write_people_csv(people, result.people, scenario.robot.sampling_period);
+    write_file_atomically(dir / "people.csv", people.str());
+  }
+  std::ostringstream plan;
+  write_plan_csv(plan, result.plan);
+  write_file_atomically(dir / "plan.csv", plan.str());
 }
 
 }  // namespace crowdwalk::sim

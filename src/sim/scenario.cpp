@@ -5,11 +5,14 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <type_traits>
 
 #include "crowdwalk/core/error.hpp"
+#include "crowdwalk/core/random.hpp"
+#include "crowdwalk/crowd/crowd_io.hpp"
 #include "crowdwalk/walking/format.hpp"
 #include "settings_json.hpp"
 
@@ -44,10 +47,86 @@ Index SimulationSettings::num_cycles(const walking::RobotSettings& robot) const 
   return static_cast<Index>(std::llround(duration / robot.sampling_period));
 }
 
+std::string_view to_string(CrowdKind kind) {
+  switch (kind) {
+    case CrowdKind::kNone:
+      return "none";
+    case CrowdKind::kFile:
+      return "file";
+    case CrowdKind::kGenerated:
+      return "generated";
+  }
+  return "unknown";
+}
+
+std::optional<CrowdKind> crowd_kind_from_string(std::string_view text) {
+  for (const auto k : {CrowdKind::kNone, CrowdKind::kFile, CrowdKind::kGenerated}) {
+    if (text == to_string(k)) return k;
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// The crowd module's messages name the struct ("CrowdSettings::size: ..."); a scenario names the key.
+[[noreturn]] void rethrow_with_key(const InvalidInput& e, std::string_view prefix, const std::string& key) {
+  std::string message = e.what();
+  if (message.rfind(prefix, 0) == 0) message = key + message.substr(prefix.size());
+  throw InvalidInput(message);
+}
+
+}  // namespace
+
 void Scenario::validate() const {
   robot.validate("robot");
   controller.validate(robot, "controller");
   simulation.validate(robot, "simulation");
+  switch (crowd.source) {
+    case CrowdKind::kNone:
+      require(crowd.file.empty(), "crowd.file: expected nothing with crowd.source none, got '" + crowd.file + "'");
+      break;
+    case CrowdKind::kFile:
+      require(!crowd.file.empty(), "crowd.file: expected the path of a crowd file with crowd.source file, got nothing");
+      break;
+    case CrowdKind::kGenerated:
+      require(crowd.file.empty(),
+              "crowd.file: expected nothing with crowd.source generated (a file or generation settings, not both), "
+              "got '" + crowd.file + "'");
+      try {
+        crowd.generate.validate();
+      } catch (const InvalidInput& e) {
+        rethrow_with_key(e, "CrowdSettings::", "crowd.generate.");
+      }
+      break;
+  }
+  try {
+    perception.validate();
+  } catch (const InvalidInput& e) {
+    rethrow_with_key(e, "PerceptionSettings::", "perception.");
+  }
+  strategy.validate(robot, controller, "strategy");
+}
+
+std::filesystem::path Scenario::crowd_path() const {
+  const std::filesystem::path file(crowd.file);
+  if (file.is_absolute() || source.empty()) return file;
+  return std::filesystem::path(source).parent_path() / file;
+}
+
+std::uint64_t Scenario::crowd_seed(std::uint64_t run_seed) const {
+  return crowd.seed ? *crowd.seed : derive_seed(run_seed, kCrowdStream);
+}
+
+crowd::Crowd Scenario::make_crowd() const {
+  switch (crowd.source) {
+    case CrowdKind::kNone:
+      return {};
+    case CrowdKind::kFile:
+      return crowd::load_crowd(crowd_path());
+    case CrowdKind::kGenerated:
+      return crowd::generate_crowd(crowd.generate, crowd_seed(simulation.seed));
+  }
+  return {};
 }
 
 ReferenceSchedule Scenario::reference_schedule() const {
@@ -111,6 +190,7 @@ class Reader {
   static std::optional<double> number(const YAML::Node& node) {
     if (!node.IsScalar()) return std::nullopt;
     const std::string& text = node.Scalar();
+    if (text == ".inf" || text == ".Inf" || text == "+.inf") return std::numeric_limits<double>::infinity();
     double value = 0.0;
     const char* begin = text.data();
     if (!text.empty() && text[0] == '+') ++begin;
@@ -142,6 +222,33 @@ class Reader {
       }
     }
     fail(key + ": expected an integer >= 0, got " + describe(node));
+  }
+
+  void read(const YAML::Node& node, const std::string& key, std::optional<std::uint64_t>& out) {
+    if (node.IsNull()) {  // null (as written in summaries): absent
+      out.reset();
+      return;
+    }
+    std::uint64_t value = 0;
+    read(node, key, value);
+    out = value;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, std::string& out) {
+    if (!node.IsScalar()) fail(key + ": expected a string, got " + describe(node));
+    out = node.Scalar();
+  }
+
+  void read(const YAML::Node& node, const std::string& key, strategies::ReferenceCom& out) {
+    const auto v = node.IsScalar() ? strategies::reference_com_from_string(node.Scalar()) : std::nullopt;
+    if (!v) fail(key + ": expected one of previous_plan, reference_velocity, got " + describe(node));
+    out = *v;
+  }
+
+  void read(const YAML::Node& node, const std::string& key, CrowdKind& out) {
+    const auto v = node.IsScalar() ? crowd_kind_from_string(node.Scalar()) : std::nullopt;
+    if (!v) fail(key + ": expected one of none, file, generated, got " + describe(node));
+    out = *v;
   }
 
   void read(const YAML::Node& node, const std::string& key, bool& out) {
@@ -222,6 +329,13 @@ struct JsonWriter {
   static nlohmann::ordered_json value(Index v) { return v; }
   static nlohmann::ordered_json value(std::uint64_t v) { return v; }
   static nlohmann::ordered_json value(bool v) { return v; }
+  static nlohmann::ordered_json value(const std::string& v) { return v; }
+  static nlohmann::ordered_json value(const std::optional<std::uint64_t>& v) {
+    if (v) return *v;
+    return nullptr;
+  }
+  static nlohmann::ordered_json value(strategies::ReferenceCom v) { return std::string(strategies::to_string(v)); }
+  static nlohmann::ordered_json value(CrowdKind v) { return std::string(to_string(v)); }
   static nlohmann::ordered_json value(const Vector2& v) { return nlohmann::ordered_json::array({v.x(), v.y()}); }
   static nlohmann::ordered_json value(walking::WarmStartMode v) { return std::string(walking::to_string(v)); }
   static nlohmann::ordered_json value(walking::Side v) { return std::string(walking::to_string(v)); }
@@ -252,6 +366,7 @@ nlohmann::ordered_json to_json(const Scenario& scenario) {
   nlohmann::ordered_json o = nlohmann::ordered_json::object();
   Scenario copy = scenario;
   copy.visit(JsonWriter{o});
+  if (!scenario.use_strategy) o["strategy"] = nullptr;  // the plain walking controller drives
   return o;
 }
 }  // namespace detail
@@ -270,6 +385,9 @@ Scenario parse_scenario(std::string_view text, std::string_view source) {
   if (root.IsNull()) {
     // An empty file: every default.
   } else {
+    if (root.IsMap() && root["strategy"].IsDefined() && root["strategy"].IsNull()) {
+      root.remove("strategy");  // "strategy: null" (as written in summaries): no strategy
+    }
     reader.read_struct(root, "", scenario);
   }
   if (reader.given.count("controller.reference_velocity") != 0 && !scenario.simulation.reference_velocity.empty()) {
@@ -277,6 +395,19 @@ Scenario parse_scenario(std::string_view text, std::string_view source) {
         "simulation.reference_velocity: expected either controller.reference_velocity (a constant) or "
         "simulation.reference_velocity (a schedule), got both");
   }
+  if (reader.given.count("crowd.source") == 0) {  // inferred from the keys given
+    const bool generate = reader.given.count("crowd.generate") != 0 || reader.given.count("crowd.seed") != 0;
+    if (reader.given.count("crowd.file") != 0) {
+      if (generate) {
+        reader.fail(std::string(reader.given.count("crowd.generate") != 0 ? "crowd.generate" : "crowd.seed") +
+                    ": expected nothing with a stored crowd (crowd.file), got a value");
+      }
+      scenario.crowd.source = CrowdKind::kFile;
+    } else if (generate) {
+      scenario.crowd.source = CrowdKind::kGenerated;
+    }
+  }
+  scenario.use_strategy = reader.given.count("strategy") != 0;
   try {
     scenario.validate();
   } catch (const InvalidInput& e) {

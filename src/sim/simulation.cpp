@@ -2,6 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+
+#include "crowdwalk/core/random.hpp"
+#include "crowdwalk/crowd/contact.hpp"
+#include "crowdwalk/crowd/perception.hpp"
+#include "crowdwalk/strategies/registry.hpp"
 
 namespace crowdwalk::sim {
 
@@ -11,14 +17,35 @@ using walking::Support;
 
 std::string_view to_string(Outcome outcome) {
   switch (outcome) {
-    case Outcome::kCompleted:
-      return "completed";
-    case Outcome::kInfeasibleCop:
-      return "infeasible_cop";
-    case Outcome::kInfeasibleLeg:
-      return "infeasible_leg_length";
+    case Outcome::kSuccess:
+      return "success";
+    case Outcome::kCollision:
+      return "collision";
+    case Outcome::kFall:
+      return "fall";
   }
   return "unknown";
+}
+
+std::string_view to_string(FailureType type) {
+  switch (type) {
+    case FailureType::kNone:
+      return "";
+    case FailureType::kCollision:
+      return "collision";
+    case FailureType::kInfeasibleCop:
+      return "infeasible_cop";
+    case FailureType::kInfeasibleLeg:
+      return "infeasible_leg";
+  }
+  return "unknown";
+}
+
+double anticipation_time(const std::vector<CycleRecord>& records, double failure_time) {
+  std::size_t first = records.size();
+  while (first > 0 && records[first - 1].alarm) --first;
+  if (first == records.size()) return 0.0;
+  return failure_time - records[first].t;
 }
 
 namespace {
@@ -63,36 +90,140 @@ void stand_or_resume(const Scenario& scenario, const Vector2& reference, Plant& 
 
 }  // namespace
 
-Simulation::Simulation(Scenario scenario)
+namespace {
+crowd::Crowd crowd_of(const Scenario& scenario) {
+  scenario.validate();  // messages naming the key before anything is loaded
+  return scenario.make_crowd();
+}
+}  // namespace
+
+Simulation::Simulation(Scenario scenario) : Simulation(scenario, crowd_of(scenario)) {}
+
+Simulation::Simulation(Scenario scenario, crowd::Crowd crowd)
     : scenario_(validated(scenario)),
+      crowd_(std::move(crowd)),
       reference_(scenario_.reference_schedule()),
-      mpc_(scenario_.robot, scenario_.controller),
-      plant_(scenario_.robot) {}
+      plant_(scenario_.robot) {
+  crowd::validate_crowd(crowd_, "crowd");
+  if (scenario_.use_strategy) {
+    strategy_ = strategies::make_strategy(scenario_.robot, scenario_.controller, scenario_.strategy);
+  } else {
+    mpc_ = std::make_unique<walking::WalkingMpc>(scenario_.robot, scenario_.controller);
+  }
+}
+
+Simulation::~Simulation() = default;
+
+const walking::WalkingMpc& Simulation::controller() const {
+  return strategy_ ? strategy_->planner().controller() : *mpc_;
+}
+
+namespace {
+
+std::vector<std::string> level_names(const walking::LevelLayout& layout) {
+  std::vector<std::string> names;
+  for (const auto& level : layout.levels) {
+    std::string name;
+    for (const walking::LevelEntry& e : level) {
+      if (!name.empty()) name += "+";
+      name += e.block;
+      if (e.first_part != 0 || e.num_parts != walking::kAllParts) {
+        // Per-sample blocks: part p is sample p + 1.
+        if (e.num_parts == 1) {
+          name += "_" + std::to_string(e.first_part + 1);
+        } else {
+          name += "_" + std::to_string(e.first_part + 1) + ".." +
+                  (e.num_parts == walking::kAllParts ? std::string("N") : std::to_string(e.first_part + e.num_parts));
+        }
+      }
+    }
+    names.push_back(name);
+  }
+  return names;
+}
+
+void record_plan(Index cycle, const walking::Plan& plan, Index offset, Index horizon, std::vector<PlanSample>& out) {
+  for (Index i = 1; i <= horizon; ++i) {
+    const Index row = offset + i - 1;
+    if (row >= plan.com.rows()) break;
+    PlanSample& p = out.emplace_back();
+    p.cycle = cycle;
+    p.i = i;
+    p.com = plan.com.row(row).transpose();
+    p.cop = plan.cop.row(row).transpose();
+  }
+}
+
+}  // namespace
 
 RunResult Simulation::run(const CycleObserver& observer) {
   const walking::RobotSettings& robot = scenario_.robot;
   const SimulationSettings& settings = scenario_.simulation;
   const double T = robot.sampling_period;
+  const double tolerance = settings.feasibility_tolerance;
+  const double d0 = scenario_.strategy.min_separation;
   const Index cycles = settings.num_cycles(robot);
   plant_.reset(walking::initial_state(robot, settings.first_support));
-  mpc_.reset();
+  if (mpc_) mpc_->reset();
+  if (strategy_) strategy_->reset();
+  Random random(derive_seed(settings.seed, kPerceptionStream));
 
   RunResult result;
   result.records.reserve(static_cast<std::size_t>(cycles));
-  Outcome outcome = Outcome::kCompleted;
-  double end_time = static_cast<double>(cycles) * T;
+  result.people.reserve(static_cast<std::size_t>(cycles) * crowd_.people.size());
+  std::vector<crowd::Person> now;
+  std::vector<crowd::PerceivedPerson> perceived;
+  now.reserve(crowd_.people.size());
+  perceived.reserve(crowd_.people.size());
 
-  const auto failure_of = [&](const walking::PlantCheck& check) {
-    if (check.cop_violation > settings.feasibility_tolerance) return Outcome::kInfeasibleCop;
-    if (check.leg_excess > settings.feasibility_tolerance) return Outcome::kInfeasibleLeg;
-    return Outcome::kCompleted;
+  Outcome outcome = Outcome::kSuccess;
+  FailureType failure = FailureType::kNone;
+  double end_time = static_cast<double>(cycles) * T;
+  RunSummary extra;
+
+  // The failure checks at time t on what actually happened (formulation §6): collision first
+  // (true distance < d0 − tolerance), then the plant (CoP, leg length beyond the tolerance).
+  const auto check_failure = [&](double t, CycleRecord& r) {
+    crowd_.state_at(t, now);
+    const Vector2 c = plant_.state().com_position();
+    std::size_t nearest = now.size();
+    for (std::size_t p = 0; p < now.size(); ++p) {
+      const double d = crowd::true_distance(c, now[p].position);
+      if (d < r.min_distance) {
+        r.min_distance = d;
+        nearest = p;
+      }
+    }
+    extra.min_distance = std::min(extra.min_distance, r.min_distance);
+    const walking::PlantCheck check = plant_.check();
+    r.cop_violation = check.cop_violation;
+    r.leg_excess = check.leg_excess;
+    if (nearest < now.size() && r.min_distance < d0 - tolerance) {
+      const crowd::Person& m = now[nearest];
+      const crowd::CollisionVelocities v =
+          crowd::collision_velocities(c, plant_.state().com_velocity(), m.position, m.velocity);
+      outcome = Outcome::kCollision;
+      failure = FailureType::kCollision;
+      extra.collided_person = m.id;
+      extra.collision_robot_velocity = v.robot_velocity;
+      extra.collision_person_velocity = v.person_velocity;
+      extra.collision_distance = r.min_distance;
+      return true;
+    }
+    if (check.cop_violation > tolerance || check.leg_excess > tolerance) {
+      outcome = Outcome::kFall;
+      failure = check.cop_violation > tolerance ? FailureType::kInfeasibleCop : FailureType::kInfeasibleLeg;
+      return true;
+    }
+    return false;
   };
 
   for (Index k = 0; k < cycles; ++k) {
     const double t = std::round(static_cast<double>(k) * T * 1e9) / 1e9;  // k·T without rounding noise
     const Vector2 reference = reference_.at(t);
-    // (A strategy and a crowd plug in here: perceive, then decide from the state and the people.)
-    stand_or_resume(scenario_, reference, plant_, mpc_);
+    // The sim's own stand/resume rule serves the plain controller only: a strategy decides
+    // walking and standing itself.
+    if (!strategy_) stand_or_resume(scenario_, reference, plant_, *mpc_);
 
     const walking::RobotState& state = plant_.state();
     CycleRecord& r = result.records.emplace_back();
@@ -105,27 +236,70 @@ RunResult Simulation::run(const CycleObserver& observer) {
     r.support = state.gait.support;
     r.mode = plant_.mode();
     r.reference_velocity = reference;
-    const walking::PlantCheck check = plant_.check();
-    r.cop_violation = check.cop_violation;
-    r.leg_excess = check.leg_excess;
-    if (const Outcome o = failure_of(check); is_failure(o)) {  // failure ends the run
-      outcome = o;
+    if (check_failure(t, r)) {  // failure ends the run
       end_time = t;
       break;
     }
 
+    crowd::perceive(now, r.com, scenario_.perception, random, perceived);
+    r.perceived = static_cast<Index>(perceived.size());
+    {
+      std::size_t q = 0;  // perceived people come in crowd order
+      for (const crowd::Person& p : now) {
+        PersonSample& ps = result.people.emplace_back();
+        ps.cycle = k;
+        ps.id = p.id;
+        ps.position = p.position;
+        ps.velocity = p.velocity;
+        if (q < perceived.size() && perceived[q].id == p.id) {
+          const crowd::PerceivedPerson& e = perceived[q++];
+          ps.perceived = true;
+          ps.est_position = e.position;
+          ps.est_velocity = e.velocity;
+          ps.radius0 = d0 + e.position_error_bound;
+          ps.radius_rate = e.velocity_error_bound;
+        }
+      }
+    }
+
+    if (strategy_) {
+      const strategies::Decision& d =
+          strategy_->decide(strategies::make_cycle_input(plant_, perceived, reference));
+      r.command = d.command;
+      r.alarm = d.alarm;
+      r.following_stored_plan = d.following_stored_plan;
+      r.horizon = d.horizon;
+      r.solves = d.solves;
+      r.solved = d.solves > 0;
+      if (r.solved) {
+        r.status = d.info.status;
+        r.iterations = d.iterations;
+        r.solve_time_us = d.solve_time_us;
+        r.build_time_us = d.build_time_us;
+        r.level_satisfied = d.level_satisfied;
+        if (observer) observer(k, strategy_->planner().controller());
+      }
+      if (d.plan != nullptr) record_plan(k, *d.plan, d.plan_offset, d.horizon, result.plan);
+      strategies::apply(d, plant_);  // the landing is d.landing (not plan.next_footstep())
+      continue;
+    }
+
     if (plant_.standing()) {
+      r.command = strategies::Command::kStand;
       plant_.advance_standing();
       continue;
     }
-    const walking::Plan& plan = mpc_.step(state, reference);
+    const walking::Plan& plan = mpc_->step(state, reference);
     r.solved = true;
+    r.solves = 1;
+    r.horizon = plan.num_samples;
     r.status = plan.status();
     r.iterations = plan.info.iterations;
     r.solve_time_us = plan.info.solve_time_us;
     r.build_time_us = plan.build_time_us;
     r.level_satisfied = plan.level_satisfied;
-    if (observer) observer(k, mpc_);
+    if (observer) observer(k, *mpc_);
+    record_plan(k, plan, 0, plan.num_samples, result.plan);
     // The swing foot lands where the plan puts the next footstep (kept in place if the plan has
     // none, which happens only with a horizon shorter than the rest of the step).
     const walking::PlannedFootstep* next = plan.next_footstep();
@@ -136,17 +310,45 @@ RunResult Simulation::run(const CycleObserver& observer) {
       landing = state.gait.foot(state.gait.support == Support::kLeft ? walking::Side::kRight : walking::Side::kLeft);
     }
     plant_.advance(plan.jerk.row(0).transpose(), landing);
-    // (People advance here; collisions are checked with the new state.)
   }
-  // The state at the end of the run is checked too.
-  const bool check_end = outcome == Outcome::kCompleted;
-  const walking::PlantCheck end_check = plant_.check();
-  if (check_end) outcome = failure_of(end_check);
+  // The state at the end of the run is checked too (not a row of the trace).
+  CycleRecord end_check;
+  const bool check_end = outcome == Outcome::kSuccess;
+  if (check_end && check_failure(end_time, end_check)) {
+    // end_time stays the duration: the failure happened during the last cycle.
+  }
   result.summary = summarize(result.records, scenario_, outcome, end_time, plant_.steps_taken());
+  RunSummary& s = result.summary;
   if (check_end) {
-    result.summary.max_cop_violation = std::max(result.summary.max_cop_violation, end_check.cop_violation);
-    result.summary.max_leg_excess = std::max(result.summary.max_leg_excess, end_check.leg_excess);
+    s.max_cop_violation = std::max(s.max_cop_violation, end_check.cop_violation);
+    s.max_leg_excess = std::max(s.max_leg_excess, end_check.leg_excess);
   }
+  s.failure_type = failure;
+  s.collided_person = extra.collided_person;
+  s.collision_robot_velocity = extra.collision_robot_velocity;
+  s.collision_person_velocity = extra.collision_person_velocity;
+  s.collision_distance = extra.collision_distance;
+  s.min_distance = extra.min_distance;
+  s.final_com = plant_.state().com_position();
+  if (is_failure(outcome)) {
+    s.failure_time = end_time;
+    // The alarms standing before the failure: the records before the failure's own row (which
+    // holds the state at the failure and no decision), or every record after the end check.
+    std::vector<CycleRecord> before(result.records.begin(),
+                                    result.records.end() - (check_end ? 0 : 1));
+    s.anticipation_time = anticipation_time(before, end_time);
+  }
+  for (const CycleRecord& r : result.records) {
+    if (!r.alarm) continue;
+    ++s.alarm_cycles;
+    if (!s.first_alarm_time) s.first_alarm_time = r.t;
+  }
+  s.false_alarm = !is_failure(outcome) && s.first_alarm_time.has_value();
+  s.seed = settings.seed;
+  if (crowd_.origin) s.crowd_seed = crowd_.origin->seed;
+  s.strategy = strategy_ ? std::string(strategy_->name()) : std::string();
+  s.crowd_size = crowd_.size();
+  s.level_names = level_names(strategy_ ? strategy_->layout() : mpc_->layout());
   return result;
 }
 

@@ -56,18 +56,19 @@ void Plant::advance(const Vector2& jerk, const Foot& landing) {
 
 void Plant::advance_standing() {
   if (mode_ != PlantMode::kStanding) throw std::logic_error("Plant::advance_standing: the robot is walking");
-  // e = c − p: ë = ω² e, so e(T) = e cosh(ωT) + (ė/ω) sinh(ωT), ė(T) = ω e sinh(ωT) + ė cosh(ωT).
-  const double wt = omega_ * robot_.sampling_period;
-  const double ch = std::cosh(wt);
-  const double sh = std::sinh(wt);
+  // e = c − p: ë = ω² e. Split e = u + s into the divergent mode u = (e + ė/ω)/2 (∝ e^{ωt}; it is
+  // ξ − p, zero since p is held at the capture point) and the decaying mode s = (e − ė/ω)/2
+  // (∝ e^{−ωt}). Propagating both with cosh/sinh lets the rounding left in u grow by e^{ωT} ≈ 1.42
+  // per period (a standing robot then falls after ~10 s), so only s is propagated: u is removed
+  // exactly each period, e(T) = s e^{−ωT}, ė(T) = −ω s e^{−ωT}. The capture point stays on p.
+  const double decay = std::exp(-omega_ * robot_.sampling_period);
   for (Index a = 0; a < 2; ++a) {
     const double e = state_.com(0, a) - held_cop_[a];
     const double de = state_.com(1, a);
-    const double e1 = e * ch + de / omega_ * sh;
-    const double de1 = omega_ * e * sh + de * ch;
-    state_.com(0, a) = held_cop_[a] + e1;
-    state_.com(1, a) = de1;
-    state_.com(2, a) = omega_ * omega_ * e1;
+    const double s = 0.5 * (e - de / omega_) * decay;
+    state_.com(0, a) = held_cop_[a] + s;
+    state_.com(1, a) = -omega_ * s;
+    state_.com(2, a) = omega_ * omega_ * s;
   }
   ++state_.sample;
 }

@@ -1,10 +1,13 @@
 // Scenario files: defaults, every section read through visit(), and exact error messages.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "crowdwalk/core/error.hpp"
+#include "crowdwalk/core/random.hpp"
 #include "crowdwalk/sim/scenario.hpp"
 
 namespace crowdwalk::sim {
@@ -66,7 +69,19 @@ simulation:
 }
 
 TEST(Scenario, UnknownKeysAreErrors) {
-  EXPECT_EQ(error_of("crowd: {}\n"), "test.yaml: unknown key 'crowd' (expected one of: robot, controller, simulation)");
+  EXPECT_EQ(error_of("crowds: {}\n"),
+            "test.yaml: unknown key 'crowds' (expected one of: robot, controller, simulation, crowd, perception, "
+            "strategy)");
+  EXPECT_EQ(error_of("crowd:\n  generate:\n    speed: 1\n"),
+            "test.yaml: unknown key 'crowd.generate.speed' (expected one of: size, crowd_speed, lateral_speed_stddev, "
+            "clip_lateral_speed, lateral_speed_clip, area_x_min, area_x_max, area_y_min, area_y_max, "
+            "min_initial_distance, max_placement_attempts)");
+  EXPECT_EQ(error_of("perception: {radius: 4}\n"),
+            "test.yaml: unknown key 'perception.radius' (expected one of: fov_radius, position_error_bound, "
+            "velocity_error_bound)");
+  EXPECT_EQ(error_of("strategy: {d0: 0.5}\n"),
+            "test.yaml: unknown key 'strategy.d0' (expected one of: name, min_separation, reference_com, "
+            "replan_when_stopped, min_deferred_horizon)");
   EXPECT_EQ(error_of("robot:\n  foo: 1\n"),
             "test.yaml: unknown key 'robot.foo' (expected one of: com_height, gravity, foot_length, foot_width, "
             "leg_length, feet_separation, max_feet_separation, max_step_length, leg_polygon_sides, step_duration, "
@@ -138,6 +153,60 @@ TEST(Scenario, JsonListsEveryField) {
   // controller.reference_velocity).
   const Scenario back = parse_scenario(j.dump(), "back.yaml");
   EXPECT_EQ(scenario_to_json(back), scenario_to_json(s));
+}
+
+TEST(Scenario, CrowdPerceptionAndStrategySections) {
+  const Scenario none = parse_scenario("", "test.yaml");
+  EXPECT_EQ(none.crowd.source, CrowdKind::kNone);
+  EXPECT_FALSE(none.use_strategy);
+  EXPECT_EQ(none.make_crowd().size(), 0);
+
+  const Scenario g = parse_scenario(
+      "simulation: {seed: 5}\n"
+      "crowd:\n  generate: {size: 4, crowd_speed: 1.0}\n"
+      "perception: {fov_radius: .inf, position_error_bound: 0.15, velocity_error_bound: 0.05}\n"
+      "strategy: {name: relaxed-all, min_separation: 0.4, reference_com: reference_velocity}\n",
+      "dir/test.yaml");
+  EXPECT_EQ(g.crowd.source, CrowdKind::kGenerated);
+  EXPECT_FALSE(g.crowd.seed.has_value());
+  EXPECT_EQ(g.crowd_seed(5), derive_seed(5, kCrowdStream));
+  const crowd::Crowd c = g.make_crowd();
+  EXPECT_EQ(c, crowd::generate_crowd(g.crowd.generate, derive_seed(5, kCrowdStream)));
+  EXPECT_EQ(c.size(), 4);
+  EXPECT_TRUE(std::isinf(g.perception.fov_radius));
+  EXPECT_EQ(g.perception.position_error_bound, 0.15);
+  EXPECT_TRUE(g.use_strategy);
+  EXPECT_EQ(g.strategy.name, "relaxed-all");
+  EXPECT_EQ(g.strategy.min_separation, 0.4);
+  EXPECT_EQ(g.strategy.reference_com, strategies::ReferenceCom::kReferenceVelocity);
+
+  const Scenario fixed = parse_scenario("crowd: {seed: 9}\n", "test.yaml");
+  EXPECT_EQ(fixed.crowd.source, CrowdKind::kGenerated);
+  EXPECT_EQ(fixed.crowd_seed(123), 9u);
+
+  const Scenario f = parse_scenario("crowd: {file: crowds/a.csv}\n", "scenarios/x.yaml");
+  EXPECT_EQ(f.crowd.source, CrowdKind::kFile);
+  EXPECT_EQ(f.crowd_path(), std::filesystem::path("scenarios/crowds/a.csv"));
+}
+
+TEST(Scenario, CrowdPerceptionAndStrategyErrors) {
+  EXPECT_EQ(error_of("crowd: {file: a.csv, generate: {size: 3}}\n"),
+            "test.yaml: crowd.generate: expected nothing with a stored crowd (crowd.file), got a value");
+  EXPECT_EQ(error_of("crowd: {source: file}\n"),
+            "test.yaml: crowd.file: expected the path of a crowd file with crowd.source file, got nothing");
+  EXPECT_EQ(error_of("crowd: {source: many}\n"),
+            "test.yaml: crowd.source: expected one of none, file, generated, got 'many'");
+  EXPECT_EQ(error_of("crowd: {seed: -1}\n"), "test.yaml: crowd.seed: expected an integer >= 0, got '-1'");
+  EXPECT_EQ(error_of("crowd:\n  generate: {size: -2}\n"),
+            "test.yaml: crowd.generate.size: expected an integer >= 0, got -2");
+  EXPECT_EQ(error_of("perception: {fov_radius: -1}\n").rfind("test.yaml: perception.fov_radius: expected", 0), 0u);
+  EXPECT_EQ(error_of("strategy: {name: brave}\n"),
+            "test.yaml: strategy.name: expected one of emergency-stop, deferrable-stop, relaxed-collisions, "
+            "relaxed-all, got 'brave'");
+  EXPECT_EQ(error_of("strategy: {min_separation: -1}\n"),
+            "test.yaml: strategy.min_separation: expected a finite number >= 0, got -1");
+  EXPECT_EQ(error_of("strategy: {reference_com: here}\n"),
+            "test.yaml: strategy.reference_com: expected one of previous_plan, reference_velocity, got 'here'");
 }
 
 }  // namespace

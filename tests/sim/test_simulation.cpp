@@ -60,7 +60,7 @@ Vector2 mean_velocity(const std::vector<CycleRecord>& records, double from, doub
 // solved, and footsteps alternate with the lateral separation in [D, D_max] and |Δx| ≤ ℓ.
 void expect_feasible_walk(const RunResult& run, const Scenario& s) {
   const walking::RobotSettings& robot = s.robot;
-  ASSERT_EQ(run.summary.outcome, Outcome::kCompleted);
+  ASSERT_EQ(run.summary.outcome, Outcome::kSuccess);
   EXPECT_EQ(run.summary.solver_not_solved, 0);
   EXPECT_LE(run.summary.max_cop_violation, 1e-9);
   EXPECT_EQ(run.summary.max_leg_excess, 0.0);
@@ -157,7 +157,7 @@ TEST(Simulation, StopsAndComesToRestOverTheSupport) {
   const Scenario s = scenario_with({{0.0, {0.5, 0.0}}, {5.0, {0.0, 0.0}}, {12.0, {0.5, 0.0}}});
   Simulation sim(s);
   const RunResult run = sim.run();
-  ASSERT_EQ(run.summary.outcome, Outcome::kCompleted);
+  ASSERT_EQ(run.summary.outcome, Outcome::kSuccess);
   EXPECT_LE(run.summary.max_cop_violation, 1e-9);
   bool stood = false;
   for (const CycleRecord& r : run.records) {
@@ -254,13 +254,13 @@ TEST(RunOutput, WritesTraceAndSummaryAtomically) {
   EXPECT_EQ(first.rfind("0,0,0,0,0,0,0,0,0,0,0,double,solved,", 0), 0u);
   std::ifstream summary(dir / "summary.json");
   const auto j = nlohmann::json::parse(summary);
-  EXPECT_EQ(j["outcome"], "completed");
+  EXPECT_EQ(j["outcome"], "success");
   EXPECT_EQ(j["cycles"], 10);
   EXPECT_TRUE(j["solve_time_us"].contains("p95"));
   EXPECT_EQ(j["settings"]["robot"]["com_height"], 0.8);
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    EXPECT_TRUE(name == "trace.csv" || name == "summary.json") << "left over: " << name;
+    EXPECT_TRUE(name == "trace.csv" || name == "summary.json" || name == "plan.csv") << "left over: " << name;
   }
 }
 

@@ -215,5 +215,26 @@ TEST(WalkingMpc, ControlStepDoesNotAllocateOnceSized) {
       in_resize, in_solver, walking_own);
 }
 
+// HalfPlaneBlock::add runs for every person and sample of each control cycle: once its storage has
+// grown it must not allocate (error messages are built only on failure).
+TEST(HalfPlaneBlock, AddDoesNotAllocateOnceGrown) {
+  HalfPlaneBlock block(18);
+  const auto fill = [&block] {
+    block.clear();
+    for (Index i = 1; i <= 18; ++i) {
+      for (std::uint32_t p = 0; p < 16; ++p) block.add(i, Vector2(1.0, 0.5), 0.1 * static_cast<double>(p), p);
+    }
+  };
+  fill();  // grows the storage
+  EXPECT_EQ(allocations_of([&] {
+              for (int cycle = 0; cycle < 50; ++cycle) fill();
+            }),
+            0);
+  EXPECT_EQ(block.planes(18).size(), 16u);
+  EXPECT_THROW(block.add(0, Vector2(1.0, 0.0), 0.0, 1), InvalidInput);  // the failure path still reports
+  EXPECT_THROW(block.add(1, Vector2(0.0, 0.0), 0.0, 1), InvalidInput);
+  EXPECT_THROW(block.add(1, Vector2(1.0, 0.0), 0.0, 1u << 20), InvalidInput);
+}
+
 }  // namespace
 }  // namespace crowdwalk::walking

@@ -1,6 +1,7 @@
 // The plant: exact integration, support switches under fixed timing, standing mode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -118,6 +119,35 @@ TEST(Plant, StandingHoldsTheCapturePointAndComesToRest) {
   EXPECT_THROW(plant.advance_standing(), std::logic_error);
   plant.advance({0.0, 0.0}, Foot{});
   EXPECT_EQ(plant.state().gait.phase, 1);
+}
+
+// Regression: the divergent mode used to be propagated with cosh/sinh, so its rounding grew by
+// e^{ωT} ≈ 1.42 per period and a standing robot fell after ~10–12 s. Standing 60 s must keep the
+// CoM and the capture point on the held CoP.
+TEST(Plant, StandingSixtySecondsStaysOnTheCapturePoint) {
+  const RobotSettings robot;
+  Plant plant(robot);
+  RobotState s = initial_state(robot);
+  s.gait.support = Support::kRight;
+  s.gait.phase = 3;
+  s.com.row(0) << 0.013, -0.071;  // near the right foot centre (0, −0.1), moving
+  s.com.row(1) << 0.07, -0.03;
+  s.com.row(2) << -0.1, 0.3;
+  plant.reset(s);
+  const Vector2 xi = plant.capture_point();
+  ASSERT_TRUE(plant.support_polygon().contains(xi));
+  plant.stand();
+  const auto cycles = static_cast<int>(std::lround(60.0 / robot.sampling_period));
+  double worst = 0.0;
+  for (int k = 0; k < cycles; ++k) {
+    plant.advance_standing();
+    worst = std::max(worst, (plant.capture_point() - xi).norm());
+    ASSERT_TRUE(plant.check().feasible(0.0)) << "at t = " << plant.time();
+  }
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_LE((plant.state().com_position() - xi).norm(), 1e-9);
+  EXPECT_LE(plant.state().com_velocity().norm(), 1e-9);
+  EXPECT_EQ(plant.cop(), xi);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// Writing a run to disk: trace.csv (one row per control cycle) and summary.json (settings,
-// outcome, statistics), each written atomically (a temporary file renamed into place).
+// Writing a run to disk: trace.csv (one row per control cycle), summary.json (settings, outcome,
+// statistics), people.csv and plan.csv (for the viewer), each written atomically (a temporary
+// file renamed into place).
 #pragma once
 
 #include <filesystem>
@@ -15,6 +16,12 @@ namespace crowdwalk::sim {
 [[nodiscard]] const std::string& trace_header();
 /// Writes the header line and one line per record.
 void write_trace_csv(std::ostream& out, const std::vector<CycleRecord>& records);
+/// people.csv: one row per person and cycle (doc/scenario-format.md); estimates empty when unseen.
+[[nodiscard]] const std::string& people_header();
+void write_people_csv(std::ostream& out, const std::vector<PersonSample>& people, double sampling_period);
+/// plan.csv: the plan applied at each cycle, samples i = 1..N′ from t on.
+[[nodiscard]] const std::string& plan_header();
+void write_plan_csv(std::ostream& out, const std::vector<PlanSample>& plan);
 /// The summary as JSON text.
 [[nodiscard]] std::string summary_json(const Scenario& scenario, const RunSummary& summary);
 
@@ -22,7 +29,9 @@ void write_trace_csv(std::ostream& out, const std::vector<CycleRecord>& records)
 /// Throws crowdwalk::InvalidInput "<path>: cannot write (...)" on failure.
 void write_file_atomically(const std::filesystem::path& path, const std::string& contents);
 
-/// Creates `dir` if needed and writes dir/trace.csv and dir/summary.json.
-void write_run(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result);
+/// Creates `dir` if needed and writes dir/trace.csv and dir/summary.json, and with `viewer_data`
+/// [default] dir/people.csv (when there are people) and dir/plan.csv.
+void write_run(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result,
+               bool viewer_data = true);
 
 }  // namespace crowdwalk::sim

@@ -6,21 +6,77 @@
 #include <string>
 #include <string_view>
 
+#include <cstdint>
+#include <optional>
+
+#include "crowdwalk/crowd/crowd.hpp"
+#include "crowdwalk/crowd/crowd_settings.hpp"
+#include "crowdwalk/crowd/perception_settings.hpp"
 #include "crowdwalk/sim/reference_schedule.hpp"
 #include "crowdwalk/sim/simulation_settings.hpp"
+#include "crowdwalk/strategies/strategy_settings.hpp"
 #include "crowdwalk/walking/controller_settings.hpp"
 #include "crowdwalk/walking/robot_settings.hpp"
 
 namespace crowdwalk::sim {
 
+/// Streams of the run's seed (core/random.hpp derive_seed(seed, stream)).
+inline constexpr std::uint64_t kPerceptionStream = 1;  ///< the perception errors
+inline constexpr std::uint64_t kCrowdStream = 2;       ///< a generated crowd without crowd.seed
+
+/// Where the people of a run come from.
+enum class CrowdKind : std::uint8_t {
+  kNone,       ///< the robot alone [default when the file has no crowd section]
+  kFile,       ///< a stored crowd (crowd::load_crowd)
+  kGenerated,  ///< crowd::generate_crowd(crowd.generate, seed)
+};
+[[nodiscard]] std::string_view to_string(CrowdKind kind);
+[[nodiscard]] std::optional<CrowdKind> crowd_kind_from_string(std::string_view text);
+
+/// The crowd section of a scenario (doc/scenario-format.md).
+struct CrowdSource {
+  /// none | file | generated; when absent from the file, inferred from the keys given (file →
+  /// file, generate or seed → generated).
+  CrowdKind source = CrowdKind::kNone;
+  /// kFile: the crowd file; a relative path is taken from the scenario file's folder.
+  std::string file{};
+  /// kGenerated: the generator's settings.
+  crowd::CrowdSettings generate{};
+  /// kGenerated: the crowd's seed; absent [default]: derive_seed(run seed, kCrowdStream), so that
+  /// each run seed gives another crowd.
+  std::optional<std::uint64_t> seed{};
+
+  template <class F>
+  void visit(F&& f) {
+    visit_fields(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_fields(*this, f);
+  }
+  template <class S, class F>
+  static void visit_fields(S& s, F& f) {
+    f("source", s.source);
+    f("file", s.file);
+    f("generate", s.generate);
+    f("seed", s.seed);
+  }
+};
+
 struct Scenario {
   walking::RobotSettings robot{};
   walking::ControllerSettings controller{};
   SimulationSettings simulation{};
+  CrowdSource crowd{};
+  crowd::PerceptionSettings perception{};
+  strategies::StrategySettings strategy{};
+  /// A strategy drives the robot (the file has a strategy section, or `--strategy` was given).
+  /// Otherwise the plain walking controller does, blind to the crowd. Not a key of the file.
+  bool use_strategy = false;
   /// Where it was read from (for messages and the summary); not a setting.
   std::string source{};
 
-  /// The sections of a scenario file, in order. (crowd, perception and strategy come later.)
+  /// The sections of a scenario file, in order.
   template <class F>
   void visit(F&& f) {
     visit_fields(*this, f);
@@ -34,6 +90,9 @@ struct Scenario {
     f("robot", s.robot);
     f("controller", s.controller);
     f("simulation", s.simulation);
+    f("crowd", s.crowd);
+    f("perception", s.perception);
+    f("strategy", s.strategy);
   }
 
   /// Validates every section (crowdwalk::InvalidInput naming the key).
@@ -41,6 +100,13 @@ struct Scenario {
   /// The reference velocity schedule of the run (a constant when simulation.reference_velocity
   /// is empty).
   [[nodiscard]] ReferenceSchedule reference_schedule() const;
+  /// crowd.file resolved against the folder of `source` (unchanged when absolute).
+  [[nodiscard]] std::filesystem::path crowd_path() const;
+  /// The crowd's seed for a run with seed `run_seed` (kGenerated only).
+  [[nodiscard]] std::uint64_t crowd_seed(std::uint64_t run_seed) const;
+  /// The people of a run with seed simulation.seed: none, loaded (crowdwalk::InvalidInput
+  /// "<file>: ..." when unreadable) or generated.
+  [[nodiscard]] crowd::Crowd make_crowd() const;
 };
 
 /// Parses YAML text. Every error is crowdwalk::InvalidInput "<source>: <key>: expected ..., got

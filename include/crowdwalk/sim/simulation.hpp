@@ -1,27 +1,37 @@
-// The closed loop (formulation §6), the robot alone for now: each cycle build the hierarchy,
-// solve it warm-started, apply the first jerk to the exact plant, check what actually happened.
+// The closed loop (formulation §6): each cycle perceive the crowd, let the strategy (or the plain
+// walking controller) decide, apply the jerk to the exact plant, advance the people, check for
+// failures (collision, fall) on what actually happened.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "crowdwalk/crowd/crowd.hpp"
 #include "crowdwalk/sim/reference_schedule.hpp"
 #include "crowdwalk/sim/scenario.hpp"
+#include "crowdwalk/strategies/strategy.hpp"
 #include "crowdwalk/walking/plant.hpp"
 #include "crowdwalk/walking/walking_mpc.hpp"
 
 namespace crowdwalk::sim {
 
-/// How a run ended.
+/// How a run ended (formulation §6).
 enum class Outcome : std::uint8_t {
-  kCompleted,      ///< the whole duration without failure
-  kInfeasibleCop,  ///< the applied CoP left the support polygon by more than the tolerance
-  kInfeasibleLeg,  ///< the leg-length limit was exceeded by more than the tolerance
+  kSuccess,    ///< the whole duration without failure
+  kCollision,  ///< a true distance robot–person < d0 − simulation.feasibility_tolerance
+  kFall,       ///< the applied CoP outside the support, or the leg length exceeded, by more than the tolerance
 };
+/// "success", "collision", "fall".
 [[nodiscard]] std::string_view to_string(Outcome outcome);
-[[nodiscard]] inline bool is_failure(Outcome outcome) { return outcome != Outcome::kCompleted; }
+[[nodiscard]] inline bool is_failure(Outcome outcome) { return outcome != Outcome::kSuccess; }
+
+/// What failed: "" (success), "collision", "infeasible_cop", "infeasible_leg".
+enum class FailureType : std::uint8_t { kNone, kCollision, kInfeasibleCop, kInfeasibleLeg };
+[[nodiscard]] std::string_view to_string(FailureType type);
 
 /// One control cycle: the state at t = k·T (before this cycle's jerk is applied) and the solve.
 struct CycleRecord {
@@ -40,11 +50,37 @@ struct CycleRecord {
   std::vector<std::uint8_t> level_satisfied;  ///< per level, most important first
   double cop_violation = 0.0;                 ///< measured on the plant at t [m]
   double leg_excess = 0.0;                    ///< measured on the plant at t [m]
+  // With a crowd and/or a strategy:
+  double min_distance = kInfinity;  ///< smallest true distance robot–person at t [m] (+∞ without people)
+  Index perceived = 0;              ///< people perceived at t
+  bool alarm = false;               ///< the strategy's alarm (formulation §5)
+  bool following_stored_plan = false;
+  strategies::Command command = strategies::Command::kWalk;
+  Index horizon = 0;  ///< N′: samples of the applied plan from t on (0 when standing)
+  Index solves = 0;   ///< hierarchies solved this cycle
+};
+
+/// One person at one cycle (people.csv, for the viewer).
+struct PersonSample {
+  Index cycle = 0;
+  Index id = 0;
+  Vector2 position{0.0, 0.0}, velocity{0.0, 0.0};  ///< true state at t
+  bool perceived = false;
+  Vector2 est_position{0.0, 0.0}, est_velocity{0.0, 0.0};  ///< what the robot perceived
+  double radius0 = 0.0;      ///< d0 + ‖m̃‖ [m], eq. (9)
+  double radius_rate = 0.0;  ///< ‖ṁ̃‖ [m/s]
+};
+
+/// One sample of the plan applied at a cycle (plan.csv): i = 1..horizon, from t on.
+struct PlanSample {
+  Index cycle = 0;
+  Index i = 0;
+  Vector2 com{0.0, 0.0}, cop{0.0, 0.0};
 };
 
 /// Statistics of a run (what summary.json reports besides the settings).
 struct RunSummary {
-  Outcome outcome = Outcome::kCompleted;
+  Outcome outcome = Outcome::kSuccess;
   double end_time = 0.0;  ///< time of the failure, or the duration
   Index cycles = 0;
   Index solves = 0;
@@ -58,35 +94,77 @@ struct RunSummary {
   double cycle_time_median_us = 0.0;  ///< build + solve
   double iterations_median = 0.0;
   Index iterations_max = 0;
+  // Failures and alarms (formulation §6):
+  FailureType failure_type = FailureType::kNone;
+  std::optional<double> failure_time;       ///< [s]
+  std::optional<double> first_alarm_time;   ///< [s]
+  double anticipation_time = 0.0;           ///< failure − start of the alarm standing before it; 0 if none
+  bool false_alarm = false;                 ///< an alarm in a run without failure
+  Index alarm_cycles = 0;
+  std::optional<Index> collided_person;     ///< id
+  std::optional<double> collision_robot_velocity;   ///< ċ·n [m/s], n from robot to person
+  std::optional<double> collision_person_velocity;  ///< −ṁ·n [m/s]
+  std::optional<double> collision_distance;         ///< true distance at the collision [m]
+  double min_distance = kInfinity;          ///< over the run [m]
+  Vector2 final_com{0.0, 0.0};              ///< CoM at end_time [m]
+  // Provenance:
+  std::uint64_t seed = 0;                   ///< the run's seed
+  std::optional<std::uint64_t> crowd_seed;  ///< generated crowds
+  std::string strategy;                     ///< "" without a strategy
+  Index crowd_size = 0;
+  std::vector<std::string> level_names;     ///< one per level, most important first
 };
 
 struct RunResult {
   std::vector<CycleRecord> records;
   RunSummary summary;
+  std::vector<PersonSample> people;  ///< every person at every recorded cycle
+  std::vector<PlanSample> plan;      ///< the plan applied at every cycle
 };
 
 /// Called after each solve with the cycle index and the controller (e.g. to save a hierarchy).
 using CycleObserver = std::function<void(Index cycle, const walking::WalkingMpc& mpc)>;
 
-/// One run of a scenario. Deterministic: the same scenario gives the same run.
+/// One run of a scenario. Deterministic: the same scenario (and seed) gives the same run, timings
+/// aside.
 class Simulation {
  public:
-  /// Validates the scenario (crowdwalk::InvalidInput).
+  /// Validates the scenario (crowdwalk::InvalidInput) and makes its crowd (Scenario::make_crowd).
   explicit Simulation(Scenario scenario);
+  /// With the given crowd instead of the scenario's crowd section (e.g. a member of a stored set).
+  Simulation(Scenario scenario, crowd::Crowd crowd);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
 
-  /// Runs the scenario from the start [default state, walking::initial_state].
+  /// Runs the scenario from the start [default state, walking::initial_state]; perception errors
+  /// from Random(derive_seed(simulation.seed, kPerceptionStream)).
   [[nodiscard]] RunResult run(const CycleObserver& observer = {});
 
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
-  [[nodiscard]] const walking::WalkingMpc& controller() const { return mpc_; }
+  [[nodiscard]] const crowd::Crowd& crowd() const { return crowd_; }
+  /// The controller that decides (the strategy's when there is one).
+  [[nodiscard]] const walking::WalkingMpc& controller() const;
+  /// nullptr without a strategy.
+  [[nodiscard]] const strategies::Strategy* strategy() const { return strategy_.get(); }
   [[nodiscard]] const walking::Plant& plant() const { return plant_; }
 
  private:
+  RunResult run_alone(const CycleObserver& observer);
+  RunResult run_with_strategy(const CycleObserver& observer);
+
   Scenario scenario_;
+  crowd::Crowd crowd_;
   ReferenceSchedule reference_;
-  walking::WalkingMpc mpc_;
+  std::unique_ptr<walking::WalkingMpc> mpc_;         // without a strategy
+  std::unique_ptr<strategies::Strategy> strategy_;  // with one
   walking::Plant plant_;
 };
+
+/// Anticipation time (formulation §6): failure_time − the time of the first cycle of the run of
+/// consecutive alarm cycles that ends at the last cycle before the failure; 0 when that cycle has
+/// no alarm. `records` are those before the failure.
+[[nodiscard]] double anticipation_time(const std::vector<CycleRecord>& records, double failure_time);
 
 /// Summary statistics of a list of records (end state and outcome given).
 [[nodiscard]] RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& scenario, Outcome outcome,
