@@ -22,6 +22,16 @@ else
   echo "== skipped: crowdwalk run scenarios/walk-alone.yaml (the 'run' sub-command or the scenario is not in this checkout yet)"
 fi
 
+crowd_scenario="$here/scenarios/crowd-demo.yaml"
+if has_command compare && [ -f "$crowd_scenario" ]; then
+  out="$build/demo/crowd-demo"
+  echo "== crowdwalk compare scenarios/crowd-demo.yaml --seed 1 --out $out   (the four strategies, one stored crowd)"
+  "$exe" compare "$crowd_scenario" --seed 1 --out "$out"
+  ran=$((ran + 1))
+else
+  echo "== skipped: crowdwalk compare scenarios/crowd-demo.yaml (not in this checkout yet)"
+fi
+
 example="$here/examples/walking_mpc_example.dat"
 if [ -f "$example" ]; then
   echo "== crowdwalk solve examples/walking_mpc_example.dat"
