@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev                 # tests and benchmarks (both built by default)
   chromium                                      # headless browser for the viewer's page test (tests/viewer)
+  python3 python3-matplotlib                    # /usr/bin/python3: the viewer's browser/figure tests and the still figure
 )
 missing=()
 for p in "${packages[@]}"; do
