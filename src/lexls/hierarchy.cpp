@@ -53,8 +53,10 @@ void Hierarchy::set_row(Index row, const Eigen::Ref<const Vector>& a, double lo,
 
 void Hierarchy::validate() const {
   const Index m = num_rows();
-  require(!level_offsets_.empty() && level_offsets_.front() == 0 && level_offsets_.back() == m,
-          "Hierarchy: level offsets do not cover the " + std::to_string(m) + " rows");
+  // Messages are built only on failure: validate() runs inside every solve(), which must not allocate.
+  if (level_offsets_.empty() || level_offsets_.front() != 0 || level_offsets_.back() != m) {
+    throw InvalidInput("Hierarchy: level offsets do not cover the " + std::to_string(m) + " rows");
+  }
   require_size("Hierarchy: size of lower", lower.size(), m);
   require_size("Hierarchy: size of upper", upper.size(), m);
   for (Index j = 0; j < num_levels(); ++j) {

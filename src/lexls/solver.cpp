@@ -85,6 +85,8 @@ struct Solver::Workspace {
 
   // ---- iterate
   Vector x, dx, y, dy;             // (n), (n), (m), (m)
+  Vector x_levels;                 // (n) x at the end of the last level (before least norm)
+  Vector level_sq;                 // (levels) ‖v_j‖² there
   std::vector<Row> status;         // (m)
 
   // ---- hard set factorization
@@ -104,11 +106,17 @@ struct Solver::Workspace {
   RowMatrix gathered;              // (m × n) objective rows of a level, gathered for rebuild_r
   Matrix M;                        // ((m + n) × (n + 1)) scratch of rebuild_r
   Vector house;                    // (n + 1) scratch of householder_r
+  std::vector<Index> pivot;        // (n) column order of exact_step's pivoted factorization
+  Vector column_norm;              // (n) scratch of exact_step
   bool d_stale = false;
-  Index polish_rounds = 0;         // re-anchorings of the regularization in this level
-  double eps_restore = 0.0;        // the level's ε while a polishing round runs without it
-  static constexpr Index kPolishRounds = 2;            // R changed in a way that d was not carried along
-  Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved    // the last level fixed x: nothing is left for min ‖x‖²
+  Index polish_rounds = 0;         // exact steps taken in this level (see iterate)
+  bool exact_next = false;         // the next step is exact_step's, not the regularized one
+  bool exact_landed = false;       // the last exact step went all the way: x is the optimum
+  static constexpr Index kPolishRounds = 3;
+  static constexpr double kFreezeEqualityFactor = 1e4;  // see freeze_level
+  static constexpr double kDualScaleFloor = 1e-9;       // see iterate
+  static constexpr double kDeadFactor = 2.0;            // see solve_step
+  Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
   // ---- counters
@@ -120,8 +128,12 @@ struct Solver::Workspace {
   const Settings* settings = nullptr;
 
   void reserve(Index cn, Index cm, Index cl) {
-    cap_n = std::max<Index>(cn, 1);
-    cap_m = std::max<Index>(cm, 1);
+    // Leading dimensions are multiples of 8 doubles, so that every column (and row) of the
+    // workspace starts on the same SIMD alignment whatever the capacity: Eigen's kernels then
+    // round identically, and a solver that has grown gives the bitwise answer of a fresh one.
+    const auto round8 = [](Index v) { return (std::max<Index>(v, 1) + 7) / 8 * 8; };
+    cap_n = round8(cn);
+    cap_m = round8(cm);
     cap_levels = std::max<Index>(cl, 1);
     row_norm.resize(cap_m);
     simple_var.resize(static_cast<std::size_t>(cap_m));
@@ -129,6 +141,8 @@ struct Solver::Workspace {
     lo.resize(cap_m);
     up.resize(cap_m);
     x.resize(cap_n);
+    x_levels.resize(cap_n);
+    level_sq.resize(cap_levels);
     dx.resize(cap_n);
     y.resize(cap_m);
     dy.resize(cap_m);
@@ -141,6 +155,8 @@ struct Solver::Workspace {
     gathered.resize(cap_m, cap_n);
     M.resize(cap_m + cap_n, cap_n + 1);
     house.resize(cap_n + 1);
+    pivot.resize(static_cast<std::size_t>(cap_n));
+    column_norm.resize(cap_n);
     R.resize(cap_n, cap_n);
     d.resize(cap_n);
     z.resize(cap_n);
@@ -160,7 +176,7 @@ struct Solver::Workspace {
     return true;
   }
   [[nodiscard]] double feas_tol(Index i) const {
-    return settings->feasibility_tolerance * std::max(1.0, row_norm[i]);
+    return settings->feasibility_tolerance * row_norm[i];
   }
 
   // a_i · v for an n-vector v (cheap for single-variable rows).
@@ -206,6 +222,7 @@ struct Solver::Workspace {
         // Columns (c−1, c) of Q are columns (c−1−k, c−k) of R: rotate them, then fix the fill
         // at R(c−k, c−1−k) with a row rotation.
         const Index cl = c - 1 - k, cr = c - k;
+        R(cr, cl) = 0.0;  // below the diagonal: zero by the invariant, never stored
         for (Index row = 0; row <= cr; ++row) gv.apply(R(row, cl), R(row, cr));
         double rho2 = 0.0;
         const Givens gr = Givens::zeroing(R(cl, cl), R(cr, cl), &rho2);
@@ -451,6 +468,7 @@ struct Solver::Workspace {
     }
     for (Index c = 0; c < cols; ++c) {
       R.col(c).head(c + 1) = M.col(c).head(c + 1);
+      R.col(c).segment(c + 1, cols - c - 1).setZero();
       d[c] = M(c, cols);
     }
   }
@@ -470,6 +488,9 @@ struct Solver::Workspace {
   [[nodiscard]] bool objective_has_full_rank() const {
     if (!r_valid) return false;
     const Index rr = r();
+    // At a vertex, x is unique only if no active inequality could be dropped (one with a zero
+    // multiplier leaves an edge of optimal points).
+    if (rr == 0) return no_freedom();
     for (Index c = 0; c < rr; ++c) {
       if (!(std::abs(R(c, c)) > 1e6 * eps)) return false;
     }
@@ -499,6 +520,8 @@ struct Solver::Workspace {
   Status solve_level(Index begin, Index end, std::span<const RowState> guess) {
     r_valid = false;
     polish_rounds = 0;
+    exact_next = false;
+    exact_landed = false;
     level_begin_ = begin;
     level_end_ = end;
     // The active inequalities of the level above stay; those this level does not want leave
@@ -550,9 +573,13 @@ struct Solver::Workspace {
       if (updates_since_refactor >= settings->refactorization_period) refactor_hard();
       const Index rr = r();
       double dx_norm = 0.0;
+      const bool exact = exact_next && rr > 0;
       if (rr > 0) {
         if (least_norm) {
-          z.head(rr).noalias() = -(Q.block(0, k, n, rr).transpose() * x.head(n));
+          z.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * x.head(n);
+          z.head(rr) *= -1.0;
+        } else if (exact_next) {
+          exact_step(begin, end);
         } else {
           if (d_stale && !factor_well_conditioned()) r_valid = false;
           if (!r_valid) rebuild_r(begin, end);
@@ -563,10 +590,15 @@ struct Solver::Workspace {
         dx_norm = dx.head(n).norm();
         if (!std::isfinite(dx_norm)) return Status::kNumericalFailure;
       }
+      exact_next = false;
+      if (exact && dx_norm == 0.0) exact_landed = true;
       if (dx_norm > 0.0) {
         // Ratio test over the inactive rows of [0, checked_end).
         dy.head(checked_end).noalias() = h->A.topRows(checked_end) * dx.head(n);
-        if (!least_norm && !bland && line_search(begin, end, rr, dx_norm)) continue;
+        if (!least_norm && !bland && line_search(begin, end, rr, dx_norm)) {
+          exact_landed = false;
+          continue;
+        }
         double alpha = 1.0;
         Index blocking = -1;
         bool at_upper = false;
@@ -574,6 +606,7 @@ struct Solver::Workspace {
         x.head(n) += alpha * dx.head(n);
         y.head(checked_end) += alpha * dy.head(checked_end);
         if (!least_norm) d.head(rr) *= (1.0 - alpha);
+        exact_landed = exact && blocking < 0;
         if (blocking >= 0) {
           note_step(alpha * dx_norm);
           ++info.iterations;
@@ -591,6 +624,25 @@ struct Solver::Workspace {
       g.head(n).setZero();
       Index objective_drops = 0;
       Index first_objective_drop = -1;
+      // Multipliers scale with the level's residual s = max |v_i|·‖a_i‖ over W: below s = 1
+      // the test is relative to it (down to s = 1e-9), else absolute. An absolute test alone
+      // accepts wrong-sign multipliers on levels whose optimum is small but not zero, and
+      // stops above it. A level whose W rows are all within the feasibility tolerance is
+      // satisfied: done (its multipliers are rounding).
+      double dual_scale = 0.0;
+      if (least_norm) {
+        dual_scale = x.head(n).cwiseAbs().maxCoeff();
+      } else {
+        bool satisfied = true;
+        for (Index i = begin; i < end; ++i) {
+          if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
+          const double v = std::abs(y[i] - objective_bound(i));
+          dual_scale = std::max(dual_scale, v * row_norm[i]);
+          satisfied = satisfied && v <= feas_tol(i);
+        }
+        if (satisfied) return Status::kSolved;
+      }
+      const double dual_tol = settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
       if (least_norm) {
         g.head(n) = x.head(n);
       } else {
@@ -599,7 +651,7 @@ struct Solver::Workspace {
           if (!is_objective(s)) continue;
           const double v = y[i] - objective_bound(i);
           const double signed_multiplier = s == Row::kObjUpper ? v : (s == Row::kObjLower ? -v : 0.0);
-          if (signed_multiplier * row_norm[i] < -settings->dual_tolerance) {
+          if (signed_multiplier * row_norm[i] < -dual_tol) {
             ++objective_drops;
             if (first_objective_drop < 0) first_objective_drop = i;
           }
@@ -612,6 +664,7 @@ struct Solver::Workspace {
         }
       }
       if (objective_drops > 0) {
+        exact_landed = false;
         ++info.iterations;
         note_step(0.0);
         for (Index i = begin; i < end; ++i) {
@@ -620,7 +673,7 @@ struct Solver::Workspace {
           if (bland && i != first_objective_drop) continue;
           const double v = y[i] - objective_bound(i);
           const double signed_multiplier = s == Row::kObjUpper ? v : -v;
-          if (signed_multiplier * row_norm[i] >= -settings->dual_tolerance) continue;
+          if (signed_multiplier * row_norm[i] >= -dual_tol) continue;
           const double tol = feas_tol(i);
           if (s == Row::kObjUpper && y[i] < lo[i] - tol) {
             s = Row::kObjLower;  // went through the whole interval: violated on the other side
@@ -638,13 +691,14 @@ struct Solver::Workspace {
       Index drop_position = -1;
       if (k > 0) {
         // T μ = −Yᵀ g.
-        mu.head(k).noalias() = -(Q.leftCols(k).topRows(n).transpose() * g.head(n));
+        mu.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * g.head(n);
+        mu.head(k) *= -1.0;  // (a negated product inside noalias() would allocate a temporary)
         for (Index c = k - 1; c >= 0; --c) {
           double s = mu[c];
           for (Index j = c + 1; j < k; ++j) s -= T(c, j) * mu[j];
           mu[c] = s / T(c, c);
         }
-        double worst = -settings->dual_tolerance;
+        double worst = -dual_tol;
         for (Index c = 0; c < k; ++c) {
           const Index row = active_row[static_cast<std::size_t>(c)];
           const Row s = status[static_cast<std::size_t>(row)];
@@ -652,7 +706,7 @@ struct Solver::Workspace {
           if (s == Row::kHardUpper) scaled = mu[c] * row_norm[row];
           else if (s == Row::kHardLower) scaled = -mu[c] * row_norm[row];
           else continue;
-          if (scaled >= -settings->dual_tolerance) continue;
+          if (scaled >= -dual_tol) continue;
           if (bland ? (drop < 0 || row < drop) : scaled < worst) {
             worst = scaled;
             drop = row;
@@ -661,38 +715,21 @@ struct Solver::Workspace {
         }
       }
       if (drop < 0) {
-        // Optimal on this active set, up to the regularization anchored where R was built:
-        // re-anchor at x and take the step again, so that directions the level barely sees
-        // (singular values near ε) still reach the exact optimum. A few rounds suffice: each
-        // one removes the bias on every direction whose singular value exceeds ε.
-        if (least_norm || settings->step_regularization == 0.0 || polish_rounds >= kPolishRounds || rr == 0) {
-          if (polish_rounds > 0) eps = eps_restore;
-          return Status::kSolved;
-        }
+        // Optimal on this active set, up to the regularization of the steps (ε biases them, and
+        // amplifies rounding in directions the level does not see). Polish: one exact step
+        // (exact_step: pivoted, unregularized, rank by tolerance) from here; if it goes all
+        // the way, x is the exact optimum of the active set; if a row blocks, the iterations
+        // go on and the next optimum is polished again (at most kPolishRounds times a level).
+        if (least_norm || rr == 0 || exact_landed || polish_rounds >= kPolishRounds) return Status::kSolved;
         ++polish_rounds;
-        // Rebuilt by orthogonal transformations (d exact, anchored at x); the first round
-        // without regularization when the level's rows alone give a well-conditioned factor,
-        // so that the step lands on the exact optimum of this active set.
-        const double eps_level = eps;
-        if (polish_rounds == 1) {
-          eps = 0.0;
-          rebuild_r(begin, end);
-          const auto diag = R.diagonal().head(rr).cwiseAbs();
-          if (!(diag.minCoeff() > 1e-10 * diag.maxCoeff())) {
-            eps = eps_level;
-            r_valid = false;
-          }
-          eps_restore = eps_level;
-        } else {
-          eps = eps_restore;
-          r_valid = false;
-        }
+        exact_next = true;
         continue;
       }
       ++info.iterations;
       note_step(0.0);
       hard_remove(drop_position);
       status[static_cast<std::size_t>(drop)] = Row::kInactive;
+      exact_landed = false;
     }
   }
 
@@ -948,7 +985,13 @@ struct Solver::Workspace {
       Row& s = status[static_cast<std::size_t>(i)];
       if (is_objective(s)) {
         const double v = y[i] - objective_bound(i);
-        if (s == Row::kObjEquality || std::abs(v) > feas_tol(i)) {
+        // Rows with a clear violation become equalities (permanent: cheap for the levels
+        // below). A small violation may be a zero one that rounding left (on levels whose
+        // optimum is large, x carries absolute errors above the feasibility tolerance): such a
+        // row becomes an inequality with its bound moved to where it is, which is exact
+        // either way (the level's optimal set is the set where no row's violation exceeds its
+        // optimal one, the optimal violations being unique).
+        if (s == Row::kObjEquality || std::abs(v) > kFreezeEqualityFactor * feas_tol(i)) {
           lo[i] = up[i] = y[i];
           s = Row::kHardEquality;
           if (!hard_add(i, false) && !swap_in_equality(i)) {
@@ -969,13 +1012,122 @@ struct Solver::Workspace {
     }
   }
 
+  // The exact least-squares step of the level on the current active set, without the
+  // regularization: z minimizes ‖A_W Z z − (b_W − y_W)‖ over the directions the level sees,
+  // found by a column-pivoted Householder factorization of [A_W Z | b_W − y_W]; columns whose
+  // remaining norm falls below rank_tolerance × ‖A_W‖_F are numerically
+  // dependent and get z = 0 (the basic solution: directions the level does not see are left to
+  // the levels below). On exit d holds the reducible residual (‖d‖² = ‖A_W Z z‖², what the
+  // line search needs) and R is invalid.
+  void exact_step(Index begin, Index end) {
+    const Index rr = r();
+    Index rows = 0;
+    for (Index i = begin; i < end; ++i) {
+      if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
+      gathered.row(rows).head(n) = h->A.row(i);
+      M(rows, rr) = objective_bound(i) - y[i];
+      ++rows;
+    }
+    r_valid = false;
+    d_stale = false;
+    z.head(rr).setZero();
+    d.head(rr).setZero();
+    if (rows == 0 || rr == 0) return;
+    M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+    ++info.refactorizations;
+    // The scale is ‖A_W‖_F (computed from the rows, not from A_W Z, which may be all rounding):
+    // it bounds every column norm of A_W Z.
+    double scale_sq = 0.0;
+    for (Index i = begin; i < end; ++i) {
+      if (is_objective(status[static_cast<std::size_t>(i)])) scale_sq += row_norm[i] * row_norm[i];
+    }
+    for (Index c = 0; c < rr; ++c) pivot[static_cast<std::size_t>(c)] = c;
+    const double threshold = settings->rank_tolerance * std::sqrt(scale_sq);
+    const Index steps = std::min(rows, rr);
+    Index rank = 0;
+    for (; rank < steps; ++rank) {
+      const Index c = rank;
+      // Pivot: the column with the largest norm below row c (computed afresh: no downdating).
+      Index best = c;
+      double best_norm = -1.0;
+      for (Index j = c; j < rr; ++j) {
+        const double nj = M.col(j).segment(c, rows - c).norm();
+        if (nj > best_norm) {
+          best_norm = nj;
+          best = j;
+        }
+      }
+      if (!(best_norm > threshold)) break;
+      if (best != c) {
+        M.col(c).head(rows).swap(M.col(best).head(rows));
+        std::swap(pivot[static_cast<std::size_t>(c)], pivot[static_cast<std::size_t>(best)]);
+      }
+      const Index len = rows - c;
+      auto col = M.col(c).segment(c, len);
+      const double alpha = col[0] > 0 ? -best_norm : best_norm;
+      col[0] -= alpha;
+      const double vnorm_sq = col.squaredNorm();
+      if (vnorm_sq > 0.0) {
+        auto rest = M.block(c, c + 1, len, rr - c);  // the later columns and the residual
+        house.head(rr - c).noalias() = rest.transpose() * col;
+        rest.noalias() -= (2.0 / vnorm_sq) * col * house.head(rr - c).transpose();
+      }
+      col[0] = alpha;
+    }
+    // Basic solution on the first `rank` pivoted columns.
+    for (Index c = rank - 1; c >= 0; --c) {
+      double v = M(c, rr);
+      for (Index j = c + 1; j < rank; ++j) v -= M(c, j) * column_norm[j];
+      column_norm[c] = v / M(c, c);
+    }
+    for (Index c = 0; c < rank; ++c) {
+      z[pivot[static_cast<std::size_t>(c)]] = column_norm[c];
+      d[c] = M(c, rr);
+    }
+  }
+
+  // ‖v_j‖² of every level at x, from a fresh A x (out: levels entries).
+  void level_violations(Vector& out) const {
+    for (Index j = 0; j < levels; ++j) {
+      double sum = 0.0;
+      for (Index i = h->level_begin(j); i < h->level_end(j); ++i) {
+        const double yi = row_dot(i, x);
+        const double v = yi - std::clamp(yi, h->lower[i], h->upper[i]);
+        sum += v * v;
+      }
+      out[j] = sum;
+    }
+  }
+
+  // True when no level's ‖v_j‖² at x exceeds `before` by more than rounding.
+  [[nodiscard]] bool no_worse_than(const Vector& before) const {
+    for (Index j = 0; j < levels; ++j) {
+      double sum = 0.0;
+      double scale = 0.0;
+      for (Index i = h->level_begin(j); i < h->level_end(j); ++i) {
+        const double yi = row_dot(i, x);
+        const double v = yi - std::clamp(yi, h->lower[i], h->upper[i]);
+        sum += v * v;
+        scale = std::max(scale, feas_tol(i));
+      }
+      if (sum > before[j] * (1.0 + 1e-10) + scale * scale) return false;
+    }
+    return true;
+  }
+
   // z = R⁻¹ d (r).
+  // A diagonal entry within kDeadFactor·ε of ε is a direction the level does not see (its
+  // rows' part is rounding): its step is set to zero rather than rounding / ε², which with
+  // ε² near machine precision would send x along it by O(1) for nothing (the exact step at
+  // the end of the level handles directions that are merely weak).
   void solve_step() {
     const Index rr = r();
+    const double dead = kDeadFactor * eps;
     for (Index c = rr - 1; c >= 0; --c) {
       double s = d[c];
       for (Index j = c + 1; j < rr; ++j) s -= R(c, j) * z[j];
-      z[c] = R(c, c) != 0.0 ? s / R(c, c) : 0.0;
+      const double rcc = R(c, c);
+      z[c] = rcc != 0.0 && std::abs(rcc) > dead ? s / rcc : 0.0;
     }
   }
 };
@@ -1117,7 +1269,19 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
     }
   }
-  if (status == Status::kSolved && settings_.least_norm && !ws.skip_least_norm && !ws.no_freedom()) status = ws.solve_least_norm();
+  if (status == Status::kSolved && settings_.least_norm && !ws.skip_least_norm && !ws.no_freedom()) {
+    // The least-norm stage holds the rows of the hard set; rows found dependent on it
+    // (implicit equalities) are held only as far as their dependence is exact, and a long
+    // least-norm step along a direction they barely see (components ~1e-11 ‖a‖) can move
+    // them. x is unique only as a tie-breaker: if any level got worse, keep x of the levels.
+    ws.x_levels.head(n) = ws.x.head(n);
+    ws.level_violations(ws.level_sq);
+    status = ws.solve_least_norm();
+    if (status == Status::kSolved && !ws.no_worse_than(ws.level_sq)) {
+      ws.x.head(n) = ws.x_levels.head(n);
+      ++ws.info.least_norm_reverted;
+    }
+  }
   ws.info.free_dimension = ws.skip_least_norm ? 0 : ws.r();
 
   // Result: x, violations from a fresh A x, working set.

@@ -34,6 +34,7 @@ struct Info {
   bool cycling_detected = false;     ///< Bland's rule was switched on to break a cycle
   Index levels_with_freedom = 0;     ///< levels processed before no freedom was left
   Index free_dimension = 0;          ///< dimension of the freedom left after the last level
+  Index least_norm_reverted = 0;     ///< 1 when the least-norm stage would have worsened a level (x is then the levels' x)
   double solve_time_us = 0.0;        ///< wall time of solve(), for reporting only
 };
 

@@ -7,19 +7,24 @@
 namespace crowdwalk::lexls {
 
 struct Settings {
-  /// A row counts as satisfied when its violation |v_i| ≤ feasibility_tolerance · max(1, ‖a_i‖).
+  /// A row counts as satisfied when its violation |v_i| ≤ feasibility_tolerance · ‖a_i‖ (a
+  /// distance in x: rows of small norm are not satisfied far away).
   /// Also the tolerance of every ratio test.
   double feasibility_tolerance = 1e-9;
-  /// A multiplier is of the wrong sign when below −dual_tolerance (scaled by the level's gradient).
+  /// A multiplier (scaled by its row's norm) is of the wrong sign when below −dual_tolerance ×
+  /// max(1e-4, the level's largest |v_i|·‖a_i‖): relative to the level's residual, so that
+  /// levels whose optimum is near zero are still solved exactly.
   double dual_tolerance = 1e-10;
   /// A row is linearly dependent on the active ones when its component in the remaining free
   /// space is below rank_tolerance · ‖a_i‖.
   double rank_tolerance = 1e-10;
   /// Tikhonov term ε²‖Δz‖² on each least-squares step in the free space, ε relative to the
-  /// largest row norm of the level: keeps the step defined on rank-deficient levels. Its bias on
-  /// a level's optimum is of order ε² relative. 0 disables it (rank deficiency inside a level is
-  /// then resolved by the basic solution of a pivoted factorization).
-  double step_regularization = 1e-10;
+  /// largest row norm of the level: keeps the steps defined on rank-deficient levels while the
+  /// active set is searched. It does not bias the answer: each level ends with an exact step
+  /// (column-pivoted, unregularized, rank by rank_tolerance). Smaller values amplify rounding
+  /// in directions a level does not see (as δ/ε² for rounding δ); 1e-8 measured best
+  /// (doc/solver.md). 0 disables it.
+  double step_regularization = 1e-8;
   /// After the last level, spend the freedom that remains on min ‖x‖² (an implicit final
   /// least-norm level that respects every inequality), so that x is unique.
   bool least_norm = true;

@@ -22,8 +22,11 @@ struct WarmStart {
 /// updated (not recomputed) as rows enter and leave. See doc/solver.md.
 ///
 /// The solver owns its workspace. It is sized by the constructor or resize() (which allocate);
-/// solve() does not allocate when the hierarchy fits the size (it grows the workspace, once,
-/// when it does not). One Solver per thread.
+/// solve() does not allocate when the hierarchy fits the size and has the dimensions of the
+/// previous solve (it grows the workspace, once, when it does not fit; when n, m or the number
+/// of levels change, only the Result's three vectors are reallocated). The answer does not
+/// depend on the workspace's size or history: bitwise the same as a fresh Solver's
+/// (tests/lexls/test_solver.cpp). One Solver per thread.
 class Solver {
  public:
   explicit Solver(Settings settings = {});

@@ -1,0 +1,137 @@
+// The solver on recorded hierarchies: the 120 files of ../shared/data/mpc-sequence (the paper's
+// controller, three strategies, 40 cycles) against the level-by-level certificate, and the LexLS
+// walking-MPC test problem against the solution LexLS stored in it. Skipped when the shared data
+// is absent. Tolerances: doc/solver-testing.md.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "crowdwalk/lexls/io.hpp"
+#include "crowdwalk/lexls/solver.hpp"
+#include "oracle.hpp"
+#include "shared_data.hpp"
+#include "test_solver_checks.hpp"
+
+namespace crowdwalk::lexls {
+namespace {
+
+using oracle::compare_lexicographic;
+using oracle::describe_levels;
+using testing::contract_errors;
+using testing::recomputed_levels;
+
+constexpr double kTol = oracle::kLevelTolerance;
+
+std::vector<std::filesystem::path> dat_files(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() == ".dat") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::string strategy_of(const std::filesystem::path& file) {
+  const std::string stem = file.stem().string();
+  return stem.substr(0, stem.rfind('-'));
+}
+
+TEST(LexlsSolverData, MpcSequencePassesCertificate) {
+  CROWDWALK_REQUIRE_SHARED(dir, "data/mpc-sequence");
+  const auto files = dat_files(dir);
+  EXPECT_EQ(files.size(), 120u);
+  Solver solver, warm_solver;
+  struct Stats {
+    int files = 0, failures = 0, warm_failures = 0;
+    double worst = 0.0;
+    long cold_iterations = 0, warm_iterations = 0;
+    int warm_solves = 0;
+  };
+  std::map<std::string, Stats> stats;
+  std::map<std::string, Result> previous;
+  int failures = 0;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const LexlsProblem problem = read_lexls(file);
+    const Hierarchy& h = problem.hierarchy;
+    const std::string strategy = strategy_of(file);
+    Stats& st = stats[strategy];
+    ++st.files;
+    const Result res = solver.solve(h);
+    const std::string contract = contract_errors(h, res);
+    const auto cert = oracle::certify(h, res.x);
+    const auto cmp = compare_lexicographic(cert.ours, cert.oracle, kTol);
+    st.worst = std::max(st.worst, cmp.max_relative_gap);
+    st.cold_iterations += res.info.iterations;
+    if (!contract.empty() || !cmp.ok()) {
+      ++st.failures;
+      if (++failures <= 10) {
+        ADD_FAILURE() << file.filename().string() << " (" << testing::describe(h) << "): "
+                      << (contract.empty() ? "" : "contract: " + contract + "\n") << cmp.describe() << "\n"
+                      << describe_levels(cert.ours, cert.oracle);
+      }
+    }
+    // Warm start from the previous cycle's x (not shifted, so only a start point): same optimum.
+    auto it = previous.find(strategy);
+    if (it != previous.end() && it->second.x.size() == h.num_variables()) {
+      const Result& warm = warm_solver.solve(h, WarmStart{it->second.x, {}});
+      const auto same = compare_lexicographic(recomputed_levels(h, warm), cert.ours, kTol);
+      ++st.warm_solves;
+      st.warm_iterations += warm.info.iterations;
+      if (same.first_difference >= 0 || !contract_errors(h, warm).empty()) {
+        ++st.warm_failures;
+        if (++failures <= 10) {
+          ADD_FAILURE() << file.filename().string() << ": warm start from the previous cycle's x: " << same.describe()
+                        << "\n"
+                        << contract_errors(h, warm) << describe_levels(recomputed_levels(h, warm), cert.ours);
+        }
+      }
+    }
+    previous[strategy] = res;
+  }
+  for (const auto& [strategy, st] : stats) {
+    std::printf("[mpc-sequence] %-20s %d files, %d failures, %d warm-start failures, max relative gap %.3g; "
+                "iterations cold %ld, warm from previous x %ld over %d solves\n",
+                strategy.c_str(), st.files, st.failures, st.warm_failures, st.worst, st.cold_iterations,
+                st.warm_iterations, st.warm_solves);
+  }
+}
+
+TEST(LexlsSolverData, WalkingMpcNoWorseThanStoredSolution) {
+  CROWDWALK_REQUIRE_SHARED(file, "data/lexls/walking_mpc_88vars_5levels.dat");
+  const LexlsProblem problem = read_lexls(file);
+  const Hierarchy& h = problem.hierarchy;
+  ASSERT_TRUE(problem.solution.has_value());
+  ASSERT_EQ(h.num_variables(), 88);
+  ASSERT_EQ(h.num_levels(), 5);
+  // Their violations, computed here from the stored #Solution.
+  const Vector theirs = oracle::level_violations_sq(h, *problem.solution);
+  Solver solver;
+  const Result cold = solver.solve(h);
+  EXPECT_EQ(contract_errors(h, cold), "");
+  const Vector ours = recomputed_levels(h, cold);
+  // Level by level in order: at the first level that differs by more than 1e-7·max(1, theirs),
+  // ours must be the smaller.
+  const auto cmp = compare_lexicographic(ours, theirs, kTol);
+  EXPECT_TRUE(cmp.ok()) << cmp.describe() << "\n" << describe_levels(ours, theirs);
+  std::printf("[walking_mpc] ours vs LexLS #Solution: %s\n%s", cmp.describe().c_str(), describe_levels(ours, theirs).c_str());
+  // And ours passes the certificate.
+  const auto cert = oracle::certify(h, cold.x);
+  const auto cc = compare_lexicographic(cert.ours, cert.oracle, kTol);
+  EXPECT_TRUE(cc.ok()) << cc.describe() << "\n" << describe_levels(cert.ours, cert.oracle);
+  // Warm started from the file's guess (x and working set): the same optimum.
+  if (problem.solution_guess.has_value()) {
+    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set});
+    EXPECT_EQ(contract_errors(h, warm), "");
+    const auto same = compare_lexicographic(recomputed_levels(h, warm), ours, kTol);
+    EXPECT_EQ(same.first_difference, -1) << same.describe();
+  }
+}
+
+}  // namespace
+}  // namespace crowdwalk::lexls
