@@ -59,13 +59,15 @@ void Hierarchy::validate() const {
   }
   require_size("Hierarchy: size of lower", lower.size(), m);
   require_size("Hierarchy: size of upper", upper.size(), m);
+  const bool coefficients_finite = A.allFinite();
   for (Index j = 0; j < num_levels(); ++j) {
     for (Index i = level_begin(j); i < level_end(j); ++i) {
       const auto where = [&] {
         return "Hierarchy: level " + std::to_string(j) + ", row " + std::to_string(i - level_begin(j)) + " (row " +
                std::to_string(i) + " overall)";
       };
-      for (Index c = 0; c < A.cols(); ++c) {
+      // The whole-matrix check below is vectorized; the scan runs only to name the entry.
+      for (Index c = 0; !coefficients_finite && c < A.cols(); ++c) {
         if (!std::isfinite(A(i, c))) {
           throw InvalidInput(where() + ", column " + std::to_string(c) + ": expected a finite coefficient, got " +
                              format_double(A(i, c)));

@@ -56,7 +56,10 @@ struct Givens {
       *r = a;
       return g;
     }
-    const double h = std::hypot(a, b);
+    // std::hypot is exact but slow; the plain formula is as accurate where nothing can
+    // overflow or underflow.
+    const double big = std::max(std::abs(a), std::abs(b));
+    const double h = big > 1e-150 && big < 1e150 ? std::sqrt(a * a + b * b) : std::hypot(a, b);
     g.c = a / h;
     g.s = b / h;
     *r = h;
@@ -279,11 +282,10 @@ struct Solver::Workspace {
     // append) instead of a first one.
     if (r_valid) {
       const Index rr = r();
-      for (Index row = 0; row < n; ++row) {
-        const double moved = Q(row, k);
-        for (Index c = k; c + 1 < n; ++c) Q(row, c) = Q(row, c + 1);
-        Q(row, n - 1) = moved;
-      }
+      // Column by column (contiguous), through a scratch copy of the moved one.
+      house.head(n) = Q.col(k).head(n);
+      for (Index c = k; c + 1 < n; ++c) Q.col(c).head(n) = Q.col(c + 1).head(n);
+      Q.col(n - 1).head(n) = house.head(n);
       if (!r_append_last_column(rr)) r_valid = false;
     }
   }
@@ -313,11 +315,7 @@ struct Solver::Workspace {
     // c = R₀⁻ᵀ (Z₀ᵀ h), with Z₀ = Q(:, k .. n−2).
     auto c = R.col(old_r).head(old_r);
     c.noalias() = Q.block(0, k, n, old_r).transpose() * g.head(n);
-    for (Index i = 0; i < old_r; ++i) {
-      double v = c[i];
-      for (Index j = 0; j < i; ++j) v -= R(j, i) * c[j];
-      c[i] = v / R(i, i);
-    }
+    R.topLeftCorner(old_r, old_r).transpose().triangularView<Eigen::Lower>().solveInPlace(c);
     const double rho_sq = qhq - c.squaredNorm();
     if (!(rho_sq > 1e-8 * qhq) || !(rho_sq > 0.0)) return false;
     R(old_r, old_r) = std::sqrt(rho_sq);
@@ -334,11 +332,8 @@ struct Solver::Workspace {
     project_row(i);
     auto u = w.segment(k, rr);
     // Rᵀ a = u, into z.
-    for (Index c = 0; c < rr; ++c) {
-      double v = u[c];
-      for (Index j = 0; j < c; ++j) v -= R(j, c) * z[j];
-      z[c] = v / R(c, c);
-    }
+    z.head(rr) = u;
+    R.topLeftCorner(rr, rr).transpose().triangularView<Eigen::Lower>().solveInPlace(z.head(rr));
     const double norm_sq = z.head(rr).squaredNorm();
     if (!(norm_sq < 1.0 - 1e-8)) return false;
     double alpha = std::sqrt(1.0 - norm_sq);
@@ -380,11 +375,7 @@ struct Solver::Workspace {
       }
     }
     d.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * g.head(n);
-    for (Index c = 0; c < rr; ++c) {
-      double v = d[c];
-      for (Index j = 0; j < c; ++j) v -= R(j, c) * d[j];
-      d[c] = v / R(c, c);
-    }
+    R.topLeftCorner(rr, rr).transpose().triangularView<Eigen::Lower>().solveInPlace(d.head(rr));
     d_stale = false;
   }
 
@@ -493,6 +484,18 @@ struct Solver::Workspace {
     if (rr == 0) return no_freedom();
     for (Index c = 0; c < rr; ++c) {
       if (!(std::abs(R(c, c)) > 1e6 * eps)) return false;
+    }
+    return true;
+  }
+
+  // True when the level's optimum x is unique: its factor has full rank on the free space and
+  // no inequality is active (a degenerate one, with a zero multiplier, would leave an edge of
+  // optimal points once dropped).
+  [[nodiscard]] bool optimum_is_unique() const {
+    if (!objective_has_full_rank()) return false;
+    for (Index c = 0; c < k; ++c) {
+      const Row s = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
+      if (s == Row::kHardLower || s == Row::kHardUpper) return false;
     }
     return true;
   }
@@ -693,11 +696,7 @@ struct Solver::Workspace {
         // T μ = −Yᵀ g.
         mu.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * g.head(n);
         mu.head(k) *= -1.0;  // (a negated product inside noalias() would allocate a temporary)
-        for (Index c = k - 1; c >= 0; --c) {
-          double s = mu[c];
-          for (Index j = c + 1; j < k; ++j) s -= T(c, j) * mu[j];
-          mu[c] = s / T(c, c);
-        }
+        T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(mu.head(k));
         double worst = -dual_tol;
         for (Index c = 0; c < k; ++c) {
           const Index row = active_row[static_cast<std::size_t>(c)];
@@ -721,6 +720,9 @@ struct Solver::Workspace {
         // the way, x is the exact optimum of the active set; if a row blocks, the iterations
         // go on and the next optimum is polished again (at most kPolishRounds times a level).
         if (least_norm || rr == 0 || exact_landed || polish_rounds >= kPolishRounds) return Status::kSolved;
+        // A factor whose every direction is seen far above ε (|R_cc| > 1e6 ε) biases the step by
+        // less than 1e-12 of its length: the regularized optimum is the exact one already.
+        if (polish_rounds == 0 && !d_stale && objective_has_full_rank()) return Status::kSolved;
         ++polish_rounds;
         exact_next = true;
         continue;
@@ -758,9 +760,9 @@ struct Solver::Workspace {
         const Index row = active_row[static_cast<std::size_t>(c)];
         res = (status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row]) - y[row];
       }
-      for (Index j = 0; j < c; ++j) res -= T(j, c) * mu[j];
-      mu[c] = res / T(c, c);
+      mu[c] = res;
     }
+    T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
     g.head(n).noalias() = Q.leftCols(k).topRows(n) * mu.head(k);  // Δx_Y
     // Objective rows seen from x + Δx_Y.
     for (Index i = begin; i < end; ++i) {
@@ -922,12 +924,15 @@ struct Solver::Workspace {
   // inequality's place, so that equalities (permanent) rather than inequalities (droppable)
   // hold x. Returns false when a_i depends on equalities alone: it is then redundant for good.
   bool swap_in_equality(Index i) {
-    // T α = w[0:k]: a_i = Σ α_c a_active(c).
-    for (Index c = k - 1; c >= 0; --c) {
-      double v = w[c];
-      for (Index j = c + 1; j < k; ++j) v -= T(c, j) * mu[j];
-      mu[c] = v / T(c, c);
+    bool any_inequality = false;
+    for (Index c = 0; c < k && !any_inequality; ++c) {
+      const Row st = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
+      any_inequality = st == Row::kHardLower || st == Row::kHardUpper;
     }
+    if (!any_inequality) return false;
+    // T α = w[0:k]: a_i = Σ α_c a_active(c).
+    mu.head(k) = w.head(k);
+    T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(mu.head(k));
     const double scale = k > 0 ? mu.head(k).cwiseAbs().maxCoeff() : 0.0;
     Index best = -1;
     double best_value = 1e-8 * scale;
@@ -1075,11 +1080,8 @@ struct Solver::Workspace {
       col[0] = alpha;
     }
     // Basic solution on the first `rank` pivoted columns.
-    for (Index c = rank - 1; c >= 0; --c) {
-      double v = M(c, rr);
-      for (Index j = c + 1; j < rank; ++j) v -= M(c, j) * column_norm[j];
-      column_norm[c] = v / M(c, c);
-    }
+    column_norm.head(rank) = M.col(rr).head(rank);
+    M.topLeftCorner(rank, rank).triangularView<Eigen::Upper>().solveInPlace(column_norm.head(rank));
     for (Index c = 0; c < rank; ++c) {
       z[pivot[static_cast<std::size_t>(c)]] = column_norm[c];
       d[c] = M(c, rr);
@@ -1123,11 +1125,13 @@ struct Solver::Workspace {
   void solve_step() {
     const Index rr = r();
     const double dead = kDeadFactor * eps;
+    // Back substitution by columns (contiguous in R): z[c] settles, then leaves the rows above.
+    z.head(rr) = d.head(rr);
     for (Index c = rr - 1; c >= 0; --c) {
-      double s = d[c];
-      for (Index j = c + 1; j < rr; ++j) s -= R(c, j) * z[j];
       const double rcc = R(c, c);
-      z[c] = rcc != 0.0 && std::abs(rcc) > dead ? s / rcc : 0.0;
+      const double zc = rcc != 0.0 && std::abs(rcc) > dead ? z[c] / rcc : 0.0;
+      z[c] = zc;
+      if (zc != 0.0) z.head(c) -= zc * R.col(c).head(c);
     }
   }
 };
@@ -1257,7 +1261,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     // The last level needs freezing only for the least-norm stage, and only when its own
     // optimum left some freedom.
     const bool last = level + 1 == levels;
-    if (!last || (settings_.least_norm && !ws.objective_has_full_rank())) {
+    if (!last || (settings_.least_norm && !ws.optimum_is_unique())) {
       ws.freeze_level(begin, end);
     } else {
       ws.skip_least_norm = true;
