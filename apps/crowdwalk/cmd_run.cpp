@@ -1,11 +1,14 @@
 // crowdwalk run SCENARIO --out DIR [--strategy NAME] [--seed K]: run one scenario and write
-// DIR/trace.csv, DIR/summary.json, DIR/people.csv and DIR/plan.csv atomically; print a short summary.
+// DIR/trace.csv, DIR/summary.json, DIR/footsteps.csv, DIR/people.csv and DIR/plan.csv atomically;
+// print a short summary.
+#include <algorithm>
 #include <cstdio>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "crowdwalk/core/error.hpp"
@@ -14,6 +17,7 @@
 #include "crowdwalk/sim/scenario.hpp"
 #include "crowdwalk/sim/simulation.hpp"
 #include "crowdwalk/strategies/registry.hpp"
+#include "crowdwalk/walking/format.hpp"
 #include "viewer/viewer_page.hpp"
 
 namespace crowdwalk::app {
@@ -44,6 +48,42 @@ void apply_run_overrides(sim::Scenario& scenario, const std::string& strategy, s
 
 namespace {
 
+// Why cycle `cycle` has no hierarchy to dump, and the nearest cycles that have one.
+std::string not_dumped_message(const std::string& text, long long cycle, const sim::RunResult& result) {
+  const auto& records = result.records;
+  const auto k = static_cast<std::size_t>(cycle);
+  std::string why;
+  if (k >= records.size() || (k + 1 == records.size() && result.summary.failure_time)) {
+    why = "the run ended with a " + std::string(sim::to_string(result.summary.outcome)) + " at t = " +
+          walking::format_number(result.summary.end_time) + " s, before that cycle's decision";
+  } else {
+    const sim::CycleRecord& r = records[k];
+    if (r.following_stored_plan) {
+      why = "at t = " + walking::format_number(r.t) +
+            " s the robot follows a stored plan (emergency stop) and solves nothing";
+    } else {
+      why = "at t = " + walking::format_number(r.t) + " s the robot stands and solves nothing";
+    }
+  }
+  std::vector<std::string> near;  // the nearest solved cycles before and after
+  for (std::size_t j = std::min(k, records.size()); j-- > 0;) {
+    if (records[j].solved) {
+      near.push_back(std::to_string(j));
+      break;
+    }
+  }
+  for (std::size_t j = k + 1; j < records.size(); ++j) {
+    if (records[j].solved) {
+      near.push_back(std::to_string(j));
+      break;
+    }
+  }
+  const std::string nearest = near.empty()      ? std::string()
+                              : near.size() == 1 ? "; the nearest solved cycle is " + near[0]
+                                                 : "; the nearest solved cycles are " + near[0] + " and " + near[1];
+  return "--dump-hierarchy: cycle " + text + " solved no hierarchy (" + why + "); nothing was written" + nearest;
+}
+
 void run_scenario(const RunOptions& options) {
   sim::Scenario scenario = sim::load_scenario(options.scenario);
   apply_run_overrides(scenario, options.strategy, options.seed);
@@ -61,6 +101,11 @@ void run_scenario(const RunOptions& options) {
     }
   }
   sim::Simulation simulation(scenario);
+  const Index num_cycles = scenario.simulation.num_cycles(scenario.robot);
+  if (dump_cycle >= num_cycles) {
+    throw InvalidInput("--dump-hierarchy: CYCLE: expected an integer in [0, " + std::to_string(num_cycles - 1) +
+                       "] (the run has " + std::to_string(num_cycles) + " cycles), got '" + options.dump[0] + "'");
+  }
   bool dumped = false;
   const sim::CycleObserver observer = [&](Index cycle, const walking::WalkingMpc& mpc) {
     if (cycle != dump_cycle) return;
@@ -68,6 +113,8 @@ void run_scenario(const RunOptions& options) {
     dumped = true;
   };
   const sim::RunResult result = simulation.run(options.dump.empty() ? sim::CycleObserver{} : observer);
+  // A cycle that solved nothing has no hierarchy: refuse before writing any output.
+  if (!options.dump.empty() && !dumped) throw InvalidInput(not_dumped_message(options.dump[0], dump_cycle, result));
   sim::write_run(options.out, scenario, result, !options.no_viewer_data);
   if (!options.html.empty()) static_cast<void>(viewer::write_viewer_page(options.out, options.html));
 
@@ -102,14 +149,10 @@ void run_scenario(const RunOptions& options) {
               unsatisfied.c_str());
   std::printf("solve time: median %.0f us, p95 %.0f us, max %.0f us; iterations median %.0f, max %td\n",
               s.solve_time_median_us, s.solve_time_p95_us, s.solve_time_max_us, s.iterations_median, s.iterations_max);
-  std::string written = options.out + "/trace.csv and " + options.out + "/summary.json";
+  std::string written = options.out + "/trace.csv, " + options.out + "/summary.json and " + options.out + "/footsteps.csv";
   if (!options.no_viewer_data) written += " (and people.csv, plan.csv)";
   if (dumped) written += "; the hierarchy of cycle " + options.dump[0] + " to " + options.dump[1];
   std::printf("wrote %s\n", written.c_str());
-  if (!options.dump.empty() && !dumped) {
-    throw InvalidInput("--dump-hierarchy: cycle " + options.dump[0] + " was not solved (the run has " +
-                       std::to_string(s.cycles) + " cycles, and standing cycles solve nothing)");
-  }
 }
 
 }  // namespace

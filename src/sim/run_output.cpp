@@ -81,6 +81,21 @@ void write_plan_csv(std::ostream& out, const std::vector<PlanSample>& plan) {
   }
 }
 
+const std::string& footsteps_header() {
+  static const std::string header = "cycle,t,kind,side,x,y,yaw";
+  return header;
+}
+
+void write_footsteps_csv(std::ostream& out, const std::vector<FootstepSample>& footsteps, bool planned) {
+  out << footsteps_header() << '\n';
+  for (const FootstepSample& f : footsteps) {
+    if (f.planned && !planned) continue;
+    out << f.cycle << ',' << format_number(f.t) << ',' << (f.planned ? "planned" : "landed") << ','
+        << walking::to_string(f.side) << ',' << format_number(f.foot.position.x()) << ','
+        << format_number(f.foot.position.y()) << ',' << format_number(f.foot.yaw) << '\n';
+  }
+}
+
 namespace {
 template <class T>
 nlohmann::ordered_json optional_json(const std::optional<T>& v) {
@@ -164,6 +179,9 @@ void write_run(const std::filesystem::path& dir, const Scenario& scenario, const
   const std::string summary = summary_json(scenario, result.summary);
   write_file_atomically(dir / "trace.csv", trace.str());
   write_file_atomically(dir / "summary.json", summary);
+  std::ostringstream footsteps;
+  write_footsteps_csv(footsteps, result.footsteps, viewer_data);
+  write_file_atomically(dir / "footsteps.csv", footsteps.str());
   if (!viewer_data) return;
   if (!result.people.empty()) {
     std::ostringstream people;

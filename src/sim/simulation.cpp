@@ -176,6 +176,27 @@ RunResult Simulation::run(const CycleObserver& observer) {
   now.reserve(crowd_.people.size());
   perceived.reserve(crowd_.people.size());
 
+  // footsteps.csv: the initial feet, each landing (when the trace has the cycle it is on the
+  // ground from), and the future footsteps of each cycle's applied plan.
+  const auto round_time = [T](Index cycle) { return std::round(static_cast<double>(cycle) * T * 1e9) / 1e9; };
+  const auto record_footstep = [&](Index cycle, bool planned, double t, walking::Side side, const Foot& foot) {
+    result.footsteps.push_back(FootstepSample{cycle, planned, t, side, foot});
+  };
+  record_footstep(0, false, 0.0, walking::Side::kLeft, plant_.state().gait.foot(walking::Side::kLeft));
+  record_footstep(0, false, 0.0, walking::Side::kRight, plant_.state().gait.foot(walking::Side::kRight));
+  const auto record_planned = [&](Index cycle, Index sample, const walking::Plan& plan) {
+    for (const walking::PlannedFootstep& f : plan.footsteps) {
+      if (f.absolute_first_sample <= sample) continue;  // already on the ground
+      record_footstep(cycle, true, round_time(cycle + f.absolute_first_sample - sample), f.side, f.foot);
+    }
+  };
+  const auto record_landing = [&](Index cycle, Index steps_before) {
+    if (plant_.steps_taken() == steps_before || cycle + 1 >= cycles) return;  // no record at cycle + 1
+    const walking::GaitState& gait = plant_.state().gait;
+    const walking::Side side = gait.support == Support::kLeft ? walking::Side::kLeft : walking::Side::kRight;
+    record_footstep(cycle + 1, false, round_time(cycle + 1), side, gait.foot(side));
+  };
+
   Outcome outcome = Outcome::kSuccess;
   FailureType failure = FailureType::kNone;
   double end_time = static_cast<double>(cycles) * T;
@@ -279,8 +300,13 @@ RunResult Simulation::run(const CycleObserver& observer) {
         r.level_satisfied = d.level_satisfied;
         if (observer) observer(k, strategy_->planner().controller());
       }
-      if (d.plan != nullptr) record_plan(k, *d.plan, d.plan_offset, d.horizon, result.plan);
+      if (d.plan != nullptr) {
+        record_plan(k, *d.plan, d.plan_offset, d.horizon, result.plan);
+        record_planned(k, plant_.state().sample, *d.plan);
+      }
+      const Index steps_before = plant_.steps_taken();
       strategies::apply(d, plant_);  // the landing is d.landing (not plan.next_footstep())
+      record_landing(k, steps_before);
       continue;
     }
 
@@ -300,6 +326,7 @@ RunResult Simulation::run(const CycleObserver& observer) {
     r.level_satisfied = plan.level_satisfied;
     if (observer) observer(k, *mpc_);
     record_plan(k, plan, 0, plan.num_samples, result.plan);
+    record_planned(k, state.sample, plan);
     // The swing foot lands where the plan puts the next footstep (kept in place if the plan has
     // none, which happens only with a horizon shorter than the rest of the step).
     const walking::PlannedFootstep* next = plan.next_footstep();
@@ -309,7 +336,9 @@ RunResult Simulation::run(const CycleObserver& observer) {
     } else if (state.gait.support != Support::kDouble) {
       landing = state.gait.foot(state.gait.support == Support::kLeft ? walking::Side::kRight : walking::Side::kLeft);
     }
+    const Index steps_before = plant_.steps_taken();
     plant_.advance(plan.jerk.row(0).transpose(), landing);
+    record_landing(k, steps_before);
   }
   // The state at the end of the run is checked too (not a row of the trace).
   CycleRecord end_check;

@@ -18,10 +18,17 @@ LevelLayout hierarchy1_layout() {
   return layout;
 }
 
-LevelLayout hierarchy2_layout(Index num_samples) {
+LevelLayout hierarchy2_layout(Index num_samples, bool present_feasibility_first) {
   require(num_samples >= 1, "hierarchy2_layout: num_samples: expected >= 1, got " + std::to_string(num_samples));
   LevelLayout layout;
-  layout.levels.push_back({LevelEntry{walking::kFeasibilityBlockName}});
+  if (present_feasibility_first) {
+    // F_1 (the sample the plant executes) alone first: when F cannot be satisfied, the least-squares
+    // violation of one level {F_1..N} is largest at sample 1 and would be applied to the plant.
+    layout.levels.push_back({LevelEntry{walking::kFeasibilityBlockName, 0, 1}});
+    layout.levels.push_back({LevelEntry{walking::kFeasibilityBlockName, 1, walking::kAllParts}});
+  } else {
+    layout.levels.push_back({LevelEntry{walking::kFeasibilityBlockName}});
+  }
   for (Index i = 1; i <= num_samples; ++i) layout.levels.push_back({LevelEntry{kCollisionBlockName, i - 1, 1}});
   layout.levels.push_back({LevelEntry{walking::kStopBlockName}});
   layout.levels.push_back({LevelEntry{walking::kObjectiveBlockName}});

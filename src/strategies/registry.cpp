@@ -26,8 +26,8 @@ const std::array<StrategyEntry, 4> kRegistry{{
        return std::make_unique<PassiveSafety>(r, c, s, StopRule::kDeferrableStop);
      }},
     {"relaxed-collisions", "IV-C",
-     "Hierarchy 2: {F}, {C_1}, ..., {C_N}, {S_N}, {O}; always applied",
-     [](Index n) -> Index { return n + 3; },
+     "Hierarchy 2: {F_1}, {F_2..N}, {C_1}, ..., {C_N}, {S_N}, {O}; always applied",
+     [](Index n) -> Index { return n + 4; },  // N + 3 with present_feasibility_first = false
      [](const RobotSettings& r, const ControllerSettings& c, const StrategySettings& s) -> std::unique_ptr<Strategy> {
        return std::make_unique<RelaxedSafety>(r, c, s, Relaxation::kCollisions);
      }},

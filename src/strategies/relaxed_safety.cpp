@@ -6,11 +6,12 @@ namespace crowdwalk::strategies {
 namespace {
 
 walking::LevelLayout layout_of(Relaxation relaxation, const walking::RobotSettings& robot,
-                               const walking::ControllerSettings& controller) {
+                               const walking::ControllerSettings& controller, const StrategySettings& settings) {
   robot.validate();
   controller.validate(robot);
   const Index N = controller.num_samples(robot);
-  return relaxation == Relaxation::kCollisions ? hierarchy2_layout(N) : hierarchy3_layout(N);
+  if (relaxation == Relaxation::kCollisions) return hierarchy2_layout(N, settings.present_feasibility_first);
+  return hierarchy3_layout(N);
 }
 
 }  // namespace
@@ -18,7 +19,7 @@ walking::LevelLayout layout_of(Relaxation relaxation, const walking::RobotSettin
 RelaxedSafety::RelaxedSafety(const walking::RobotSettings& robot, const walking::ControllerSettings& controller,
                              const StrategySettings& settings, Relaxation relaxation)
     : PlanningStrategy(relaxation == Relaxation::kCollisions ? "relaxed-collisions" : "relaxed-all", robot,
-                       controller, settings, layout_of(relaxation, robot, controller)),
+                       controller, settings, layout_of(relaxation, robot, controller, settings)),
       relaxation_(relaxation) {}
 
 const Decision& RelaxedSafety::decide(const CycleInput& input) {

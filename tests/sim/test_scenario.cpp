@@ -81,7 +81,7 @@ TEST(Scenario, UnknownKeysAreErrors) {
             "velocity_error_bound)");
   EXPECT_EQ(error_of("strategy: {d0: 0.5}\n"),
             "test.yaml: unknown key 'strategy.d0' (expected one of: name, min_separation, reference_com, "
-            "replan_when_stopped, min_deferred_horizon)");
+            "replan_when_stopped, min_deferred_horizon, present_feasibility_first)");
   EXPECT_EQ(error_of("robot:\n  foo: 1\n"),
             "test.yaml: unknown key 'robot.foo' (expected one of: com_height, gravity, foot_length, foot_width, "
             "leg_length, feet_separation, max_feet_separation, max_step_length, leg_polygon_sides, step_duration, "

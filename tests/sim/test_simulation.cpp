@@ -260,8 +260,89 @@ TEST(RunOutput, WritesTraceAndSummaryAtomically) {
   EXPECT_EQ(j["settings"]["robot"]["com_height"], 0.8);
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
-    EXPECT_TRUE(name == "trace.csv" || name == "summary.json" || name == "plan.csv") << "left over: " << name;
+    EXPECT_TRUE(name == "trace.csv" || name == "summary.json" || name == "plan.csv" || name == "footsteps.csv")
+        << "left over: " << name;
   }
+}
+
+
+// footsteps.csv (the viewer's format, doc/viewer.md): the initial feet, then every landing,
+// checked against the trace (the support and its centre from the landing's cycle on); each
+// cycle's planned footsteps are the plan's future ones, and the next of them is where the foot
+// lands. Read back from the file, with and without the viewer data.
+TEST(RunOutput, FootstepsAreTheInitialFeetEveryLandingAndThePlannedOnes) {
+  const Scenario s = scenario_with({}, 6.0);
+  const RunResult run = Simulation(s).run();
+  std::vector<FootstepSample> landed, planned;
+  for (const FootstepSample& f : run.footsteps) (f.planned ? planned : landed).push_back(f);
+  ASSERT_EQ(static_cast<Index>(landed.size()), 2 + run.summary.steps);
+  ASSERT_GE(run.summary.steps, 5);
+  EXPECT_EQ(landed[0].side, walking::Side::kLeft);
+  EXPECT_EQ(landed[1].side, walking::Side::kRight);
+  EXPECT_EQ(landed[0].foot.position, Vector2(0.0, s.robot.feet_separation / 2));
+  EXPECT_EQ(landed[1].foot.position, Vector2(0.0, -s.robot.feet_separation / 2));
+  EXPECT_EQ(landed[0].cycle, 0);
+  // The trace's landings: the first single support is the right foot already on the ground.
+  const auto steps = landings(run.records);
+  ASSERT_EQ(steps.size(), landed.size() - 1);
+  EXPECT_EQ(steps[0].position, landed[1].foot.position);
+  for (std::size_t i = 2; i < landed.size(); ++i) {
+    const FootstepSample& f = landed[i];
+    EXPECT_NE(f.side, landed[i - 1].side);
+    EXPECT_NEAR(f.t, static_cast<double>(f.cycle) * 0.1, 1e-12);
+    EXPECT_EQ(walking::support_of(f.side), steps[i - 1].side) << i;
+    EXPECT_EQ(f.foot.position, steps[i - 1].position) << i;
+    EXPECT_NEAR(f.t, steps[i - 1].t, 1e-12) << i;
+    // The plan of the cycle before the landing had this footstep, landing now.
+    bool found = false;
+    for (const FootstepSample& p : planned) {
+      found = found || (p.cycle == f.cycle - 1 && p.side == f.side && p.foot.position == f.foot.position &&
+                        std::abs(p.t - f.t) < 1e-12);
+    }
+    EXPECT_TRUE(found) << "landing " << i << " at t = " << f.t;
+  }
+  std::size_t planned_at_10 = 0;
+  for (const FootstepSample& p : planned) {
+    EXPECT_GT(p.t, static_cast<double>(p.cycle) * 0.1);  // in the future of its cycle
+    EXPECT_LE(p.t, static_cast<double>(p.cycle) * 0.1 + 1.8 + 1e-9);  // within the horizon
+    planned_at_10 += p.cycle == 10 ? 1 : 0;
+  }
+  EXPECT_EQ(planned_at_10, 2u);  // H = 1.8 s, single support: m = 2
+
+  const auto read_back = [](const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "cycle,t,kind,side,x,y,yaw");
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(in, line)) {
+      std::stringstream fields(line);
+      std::vector<std::string>& v = rows.emplace_back();
+      for (std::string cell; std::getline(fields, cell, ',');) v.push_back(cell);
+      EXPECT_EQ(v.size(), 7u) << line;
+    }
+    return rows;
+  };
+  const auto dir = std::filesystem::path(CROWDWALK_BINARY_DIR) / "test-output" / "run-footsteps";
+  std::filesystem::remove_all(dir);
+  write_run(dir, s, run);
+  const auto all = read_back(dir / "footsteps.csv");
+  ASSERT_EQ(all.size(), run.footsteps.size());
+  for (std::size_t r = 0; r < all.size(); ++r) {
+    const FootstepSample& f = run.footsteps[r];
+    ASSERT_EQ(all[r].size(), 7u);
+    EXPECT_EQ(std::stoll(all[r][0]), f.cycle);
+    EXPECT_EQ(std::stod(all[r][1]), f.t);
+    EXPECT_EQ(all[r][2], f.planned ? "planned" : "landed");
+    EXPECT_EQ(all[r][3], f.side == walking::Side::kLeft ? "left" : "right");
+    EXPECT_EQ(std::stod(all[r][4]), f.foot.position.x());
+    EXPECT_EQ(std::stod(all[r][5]), f.foot.position.y());
+    EXPECT_EQ(std::stod(all[r][6]), 0.0);
+  }
+  std::filesystem::remove_all(dir);
+  write_run(dir, s, run, false);  // without the viewer data: the landed feet only
+  EXPECT_EQ(read_back(dir / "footsteps.csv").size(), landed.size());
+  EXPECT_FALSE(std::filesystem::exists(dir / "plan.csv"));
 }
 
 }  // namespace

@@ -198,10 +198,10 @@ TEST(CollisionBlock, EachSampleIsItsOwnLevelUnderHierarchy2) {
   const walking::RobotState state = walking::initial_state(robot);
   (void)planner.plan(state, Vector2(0.5, 0.0), people, N, nullptr);
   const auto& h = planner.controller().hierarchy();
-  ASSERT_EQ(h.num_levels(), N + 3);
+  ASSERT_EQ(h.num_levels(), N + 4);  // F_1, F_2..N, then C_1..C_N
   for (Index i = 1; i <= N; ++i) {
-    ASSERT_EQ(h.level_size(i), 3) << "C_" << i;
-    for (Index r = h.level_begin(i); r < h.level_end(i); ++r) {
+    ASSERT_EQ(h.level_size(i + 1), 3) << "C_" << i;
+    for (Index r = h.level_begin(i + 1); r < h.level_end(i + 1); ++r) {
       const walking::RowKey key = planner.controller().row_keys()[static_cast<std::size_t>(r)];
       EXPECT_EQ((key >> walking::kRowKeySampleShift) & ((walking::RowKey{1} << 38) - 1),
                 static_cast<walking::RowKey>(state.sample + i));

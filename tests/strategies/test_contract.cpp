@@ -29,7 +29,7 @@ std::vector<std::string> registered_names() {
 // The level counts that doc/strategies.md documents (formulation §5), for N samples.
 Index documented_levels(const std::string& name, Index N) {
   if (name == "emergency-stop" || name == "deferrable-stop") return 2;
-  if (name == "relaxed-collisions") return N + 3;
+  if (name == "relaxed-collisions") return N + 4;  // F_1, F_2..N, C_1..C_N, S_N, O
   if (name == "relaxed-all") return N + 2;
   return -1;  // a strategy the documentation does not know
 }

@@ -33,6 +33,7 @@ TEST(StrategySettings, DefaultsAreTheDocumentedOnes) {
   EXPECT_EQ(s.reference_com, ReferenceCom::kPreviousPlan);
   EXPECT_TRUE(s.replan_when_stopped);
   EXPECT_EQ(s.min_deferred_horizon, 1);
+  EXPECT_TRUE(s.present_feasibility_first);
   EXPECT_EQ(message_of(s), "");
 }
 
@@ -41,7 +42,7 @@ TEST(StrategySettings, VisitListsEveryFieldOnceInOrder) {
   const StrategySettings s;
   s.visit([&](const char* name, const auto&) { names.emplace_back(name); });
   EXPECT_EQ(names, (std::vector<std::string>{"name", "min_separation", "reference_com", "replan_when_stopped",
-                                             "min_deferred_horizon"}));
+                                             "min_deferred_horizon", "present_feasibility_first"}));
   StrategySettings t;
   t.visit([](const char* name, auto& field) {
     if constexpr (std::is_same_v<std::decay_t<decltype(field)>, double>) {
@@ -118,8 +119,24 @@ TEST(Layouts, Hierarchy1) {
   expect_entry(l.levels[1][0], "O", 0, walking::kAllParts);
 }
 
-TEST(Layouts, Hierarchy2ReadLiterallyHasNPlus3Levels) {
+TEST(Layouts, Hierarchy2PutsThePresentSampleOfFFirstAndHasNPlus4Levels) {
   const walking::LevelLayout l = hierarchy2_layout(18);
+  ASSERT_EQ(l.levels.size(), 22u);
+  ASSERT_EQ(l.levels[0].size(), 1u);
+  expect_entry(l.levels[0][0], "F", 0, 1);
+  ASSERT_EQ(l.levels[1].size(), 1u);
+  expect_entry(l.levels[1][0], "F", 1, walking::kAllParts);
+  for (Index i = 1; i <= 18; ++i) {
+    ASSERT_EQ(l.levels[static_cast<std::size_t>(i + 1)].size(), 1u);
+    expect_entry(l.levels[static_cast<std::size_t>(i + 1)][0], "C", i - 1, 1);
+  }
+  expect_entry(l.levels[20][0], "S_N", 0, walking::kAllParts);
+  expect_entry(l.levels[21][0], "O", 0, walking::kAllParts);
+  EXPECT_EQ(hierarchy2_layout(18, true).levels.size(), 22u);
+}
+
+TEST(Layouts, Hierarchy2ReadLiterallyHasNPlus3Levels) {
+  const walking::LevelLayout l = hierarchy2_layout(18, false);
   ASSERT_EQ(l.levels.size(), 21u);
   ASSERT_EQ(l.levels[0].size(), 1u);
   expect_entry(l.levels[0][0], "F", 0, walking::kAllParts);
@@ -175,13 +192,24 @@ TEST(Layouts, RowCountsAtN18) {
     EXPECT_EQ(h.num_rows(), 510);
   }
   {
-    CrowdPlanner p(robot, controller, StrategySettings{}, hierarchy2_layout(18));
+    CrowdPlanner p(robot, controller, StrategySettings{}, hierarchy2_layout(18, false));
     (void)p.plan(state, Vector2(0.5, 0), people, 18, nullptr);
     const auto& h = p.controller().hierarchy();
     EXPECT_EQ(h.level_size(0), F);
     for (Index i = 1; i <= 18; ++i) EXPECT_EQ(h.level_size(i), 16);
     EXPECT_EQ(h.level_size(19), S);
     EXPECT_EQ(h.level_size(20), O);
+    EXPECT_EQ(h.num_rows(), 510);
+  }
+  {
+    CrowdPlanner p(robot, controller, StrategySettings{}, hierarchy2_layout(18));
+    (void)p.plan(state, Vector2(0.5, 0), people, 18, nullptr);
+    const auto& h = p.controller().hierarchy();
+    EXPECT_EQ(h.level_size(0), 2 + 4);  // F_1: CoP and leg length of sample 1 (single support)
+    EXPECT_EQ(h.level_size(1), F - 6);
+    for (Index i = 2; i <= 19; ++i) EXPECT_EQ(h.level_size(i), 16);
+    EXPECT_EQ(h.level_size(20), S);
+    EXPECT_EQ(h.level_size(21), O);
     EXPECT_EQ(h.num_rows(), 510);
   }
   {

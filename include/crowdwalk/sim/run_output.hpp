@@ -1,6 +1,6 @@
 // Writing a run to disk: trace.csv (one row per control cycle), summary.json (settings, outcome,
-// statistics), people.csv and plan.csv (for the viewer), each written atomically (a temporary
-// file renamed into place).
+// statistics), footsteps.csv (every footprint), people.csv and plan.csv (for the viewer), each
+// written atomically (a temporary file renamed into place).
 #pragma once
 
 #include <filesystem>
@@ -22,6 +22,10 @@ void write_people_csv(std::ostream& out, const std::vector<PersonSample>& people
 /// plan.csv: the plan applied at each cycle, samples i = 1..N′ from t on.
 [[nodiscard]] const std::string& plan_header();
 void write_plan_csv(std::ostream& out, const std::vector<PlanSample>& plan);
+/// footsteps.csv (doc/scenario-format.md, the viewer's format): the landed feet, and with
+/// `planned` the planned footsteps of every cycle too.
+[[nodiscard]] const std::string& footsteps_header();
+void write_footsteps_csv(std::ostream& out, const std::vector<FootstepSample>& footsteps, bool planned = true);
 /// The summary as JSON text.
 [[nodiscard]] std::string summary_json(const Scenario& scenario, const RunSummary& summary);
 
@@ -29,8 +33,9 @@ void write_plan_csv(std::ostream& out, const std::vector<PlanSample>& plan);
 /// Throws crowdwalk::InvalidInput "<path>: cannot write (...)" on failure.
 void write_file_atomically(const std::filesystem::path& path, const std::string& contents);
 
-/// Creates `dir` if needed and writes dir/trace.csv and dir/summary.json, and with `viewer_data`
-/// [default] dir/people.csv (when there are people) and dir/plan.csv.
+/// Creates `dir` if needed and writes dir/trace.csv, dir/summary.json and dir/footsteps.csv (its
+/// landed feet; the planned footsteps too with `viewer_data`), and with `viewer_data` [default]
+/// dir/people.csv (when there are people) and dir/plan.csv.
 void write_run(const std::filesystem::path& dir, const Scenario& scenario, const RunResult& result,
                bool viewer_data = true);
 

@@ -78,6 +78,18 @@ struct PlanSample {
   Vector2 com{0.0, 0.0}, cop{0.0, 0.0};
 };
 
+/// A footprint (footsteps.csv, the viewer's format, doc/viewer.md): a foot that landed, or one of
+/// the footsteps of the plan applied at a cycle.
+struct FootstepSample {
+  /// Landed: the first cycle at which the foot is on the ground there (0 for the initial feet).
+  /// Planned: the cycle whose applied plan holds it.
+  Index cycle = 0;
+  bool planned = false;
+  double t = 0.0;  ///< when the foot starts (landed) or would start (planned) to support [s]
+  walking::Side side = walking::Side::kLeft;
+  walking::Foot foot;  ///< centre [m] and yaw [rad]
+};
+
 /// Statistics of a run (what summary.json reports besides the settings).
 struct RunSummary {
   Outcome outcome = Outcome::kSuccess;
@@ -120,6 +132,9 @@ struct RunResult {
   RunSummary summary;
   std::vector<PersonSample> people;  ///< every person at every recorded cycle
   std::vector<PlanSample> plan;      ///< the plan applied at every cycle
+  /// The initial feet, every landing (in order, each after the planned footsteps of the cycles
+  /// before it) and the future footsteps of each cycle's applied plan.
+  std::vector<FootstepSample> footsteps;
 };
 
 /// Called after each solve with the cycle index and the controller (e.g. to save a hierarchy).

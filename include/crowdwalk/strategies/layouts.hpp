@@ -11,10 +11,14 @@ namespace crowdwalk::strategies {
 /// horizon N′ (every part of F and C is taken).
 [[nodiscard]] walking::LevelLayout hierarchy1_layout();
 
-/// Hierarchy 2 (§IV-C), read literally: level 1 {F_1..N}; level i+1 {C_i} for i = 1..N;
-/// level N+2 {S_N}; level N+3 {O}. N+3 levels (21 for N = 18; the paper counts 20).
-/// Throws crowdwalk::InvalidInput when num_samples < 1.
-[[nodiscard]] walking::LevelLayout hierarchy2_layout(Index num_samples);
+/// Hierarchy 2 (§IV-C). With `present_feasibility_first` [default]: level 1 {F_1}; level 2
+/// {F_2..N}; level i+2 {C_i} for i = 1..N; level N+3 {S_N}; level N+4 {O}: N+4 levels (22 for
+/// N = 18). It has the same solutions as the literal reading whenever F can be satisfied; when it
+/// cannot, the applied sample keeps its CoP in the foot first (doc/strategies.md §2).
+/// Without it, read literally: level 1 {F_1..N}; level i+1 {C_i}; level N+2 {S_N}; level N+3
+/// {O}: N+3 levels (21 for N = 18; the paper counts 20). Throws crowdwalk::InvalidInput when
+/// num_samples < 1.
+[[nodiscard]] walking::LevelLayout hierarchy2_layout(Index num_samples, bool present_feasibility_first = true);
 
 /// Hierarchy 3 (§IV-C): level i {F_i, C_i} for i = 1..N; level N+1 {S_N}; level N+2 {O}.
 /// N+2 levels (20 for N = 18). Throws crowdwalk::InvalidInput when num_samples < 1.

@@ -19,7 +19,7 @@ struct StrategyEntry {
   std::string_view name;           ///< unique, e.g. "emergency-stop"
   std::string_view paper_section;  ///< e.g. "IV-A"
   std::string_view summary;        ///< one line
-  /// The number of levels of its layout for a horizon of N samples (2, 2, N+3, N+2).
+  /// The number of levels of its layout for a horizon of N samples, default settings (2, 2, N+4, N+2).
   Index (*num_levels)(Index num_samples);
   StrategyFactory make;            ///< settings already validated by make_strategy
 };

@@ -45,6 +45,10 @@ struct StrategySettings {
   /// deferrable-stop: the smallest N′ of the scan N, N−1, …, min_deferred_horizon [samples]
   /// [default: 1].
   Index min_deferred_horizon = 1;
+  /// relaxed-collisions: F_1, the sample the plant executes, on its own level above F_2..N
+  /// [default: true] (doc/strategies.md §2); false: Hierarchy 2 read literally, {F_1..N} as one
+  /// level, whose least-squares violation, when F cannot be satisfied, is largest at sample 1.
+  bool present_feasibility_first = true;
 
   template <class F>
   void visit(F&& f) { visit_fields(*this, f); }
@@ -57,6 +61,7 @@ struct StrategySettings {
     f("reference_com", s.reference_com);
     f("replan_when_stopped", s.replan_when_stopped);
     f("min_deferred_horizon", s.min_deferred_horizon);
+    f("present_feasibility_first", s.present_feasibility_first);
   }
 
   /// Throws crowdwalk::InvalidInput "<context>.<field>: expected ..., got ...": name not a
