@@ -253,7 +253,7 @@ def draw(run, prefix, plt, patches):
 
     fig = plt.figure(figsize=(10, 6.2 if has_strip else 5))
     if has_strip:
-        grid = fig.add_gridspec(2, 1, height_ratios=[4, 1.3], hspace=0.28)
+        grid = fig.add_gridspec(2, 1, height_ratios=[4, 1.3], hspace=0.42)
         ax = fig.add_subplot(grid[0])
         ax_strip = fig.add_subplot(grid[1])
     else:
