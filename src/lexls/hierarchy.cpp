@@ -59,7 +59,8 @@ void Hierarchy::validate() const {
   }
   require_size("Hierarchy: size of lower", lower.size(), m);
   require_size("Hierarchy: size of upper", upper.size(), m);
-  const bool coefficients_finite = A.allFinite();
+  // One vectorized pass: x·0 is 0 for every finite x and NaN for ±inf and NaN.
+  const bool coefficients_finite = (A.array() * 0.0).sum() == 0.0;
   for (Index j = 0; j < num_levels(); ++j) {
     for (Index i = level_begin(j); i < level_end(j); ++i) {
       const auto where = [&] {
