@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libbenchmark-dev                 # tests and benchmarks (both built by default)
   chromium                                      # headless browser for the viewer's page test (tests/viewer)
   python3 python3-matplotlib                    # /usr/bin/python3: the viewer's browser/figure tests and the still figure
+                                                # (and crowdwalk report's plots, scripts/report/plots.py)
+  slurm-wlm munge                               # the eval module's loopback Slurm test (scripts/slurm/test-slurm-loopback.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -22,4 +22,13 @@ void add_compare_command(CLI::App& app);
 /// (doc/viewer.md) and/or its still figure.
 void add_view_command(CLI::App& app);
 
+/// `crowdwalk sweep FILE --out DIR [--jobs J] [--shard i/n]`: run a sweep's grid of runs (doc/eval.md).
+void add_sweep_command(CLI::App& app);
+
+/// `crowdwalk merge DIR... --out DIR`: join the shards of one sweep.
+void add_merge_command(CLI::App& app);
+
+/// `crowdwalk report DIR`: DIR/report/report.md, tables and plots of a sweep folder.
+void add_report_command(CLI::App& app);
+
 }  // namespace crowdwalk::app

@@ -14,6 +14,9 @@ int main(int argc, char** argv) {
   crowdwalk::app::add_run_command(app);
   crowdwalk::app::add_compare_command(app);
   crowdwalk::app::add_view_command(app);
+  crowdwalk::app::add_sweep_command(app);
+  crowdwalk::app::add_merge_command(app);
+  crowdwalk::app::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,53 @@
+// The runs of a sweep in their canonical order, the crowd sets they use and shard selection.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "crowdwalk/eval/run_spec.hpp"
+#include "crowdwalk/eval/sweep_spec.hpp"
+
+namespace crowdwalk::eval {
+
+/// One stored crowd set: `count` crowds of the (M, ṁˣ) pair, saved in OUT/<folder>/.
+struct CrowdSetKey {
+  Index crowd_size = 16;
+  double crowd_speed = 0.5;
+  bool operator==(const CrowdSetKey&) const = default;
+};
+/// "crowds/size-16_speed-0.5" (numbers in shortest round-trip form), relative to the sweep folder.
+[[nodiscard]] std::string crowd_set_folder(const CrowdSetKey& key);
+
+/// A run of the sweep: its index in the canonical order, its id and its settings.
+struct PlannedRun {
+  Index index = 0;
+  std::string id;
+  RunSpec spec;
+};
+
+/// Every run of the sweep, in the canonical order: nested loops over strategy, horizon,
+/// fov_radius, crowd_speed, crowd_size, uncertainty, d0 (outermost first, each in file order),
+/// then the crowd index 0..crowds−1 innermost. crowd_seed = crowd::crowd_set_seed(seed, k) (the
+/// same k-th seed for every set), run_seed = run_seed_for_crowd(crowd_seed). Throws std::logic_error
+/// if two runs had the same id (impossible for a validated sweep).
+[[nodiscard]] std::vector<PlannedRun> expand_grid(const SweepSpec& spec);
+
+/// The distinct (M, ṁˣ) sets of the sweep, in order of first use.
+[[nodiscard]] std::vector<CrowdSetKey> crowd_sets(const SweepSpec& spec);
+
+/// `--shard i/n`: the runs whose index % n == i. {0, 1} is the whole sweep.
+struct Shard {
+  Index index = 0;
+  Index count = 1;
+  [[nodiscard]] bool contains(Index run_index) const { return run_index % count == index; }
+  [[nodiscard]] bool whole() const { return count == 1; }
+  bool operator==(const Shard&) const = default;
+};
+/// Parses "i/n" with 0 ≤ i < n. Throws crowdwalk::InvalidInput "--shard: expected i/n with
+/// 0 <= i < n, got '…'".
+[[nodiscard]] Shard parse_shard(std::string_view text);
+/// "i/n".
+[[nodiscard]] std::string to_string(const Shard& shard);
+
+}  // namespace crowdwalk::eval

@@ -1,0 +1,591 @@
+#include "crowdwalk/eval/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+#include <type_traits>
+
+#include "text.hpp"
+
+namespace crowdwalk::eval {
+
+namespace {
+
+std::string fixed(double v, int decimals) {
+  if (std::isnan(v)) return "–";
+  if (std::isinf(v)) return v > 0 ? "∞" : "−∞";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+  return buffer;
+}
+
+std::string percent(const RateInterval& r) {
+  if (r.trials == 0) return "–";
+  return fixed(100.0 * r.rate, 1) + " [" + fixed(100.0 * r.lower, 1) + ", " + fixed(100.0 * r.upper, 1) + "]";
+}
+
+/// The text of one RunSpec field, by name.
+std::string field_text(const RunSpec& spec, const std::string& name) {
+  std::string out;
+  spec.visit([&](const char* n, const auto& field) {
+    if (name != n) return;
+    using T = std::decay_t<decltype(field)>;
+    if constexpr (std::is_same_v<T, std::string>) {
+      out = field;
+    } else {
+      out = text::number(field);
+    }
+  });
+  return out;
+}
+
+/// Markdown heading of a settings column.
+std::string label(const std::string& name) {
+  static const std::map<std::string, std::string> labels{
+      {"strategy", "strategy"},        {"horizon", "H [s]"},           {"fov_radius", "R [m]"},
+      {"crowd_speed", "ṁˣ [m/s]"},     {"crowd_size", "M"},            {"position_error", "‖m̃‖ [m]"},
+      {"velocity_error", "‖ṁ̃‖ [m/s]"}, {"d0", "d0 [m]"},               {"duration", "duration [s]"}};
+  const auto it = labels.find(name);
+  return it == labels.end() ? name : it->second;
+}
+
+std::string shown(const RunSpec& spec, const std::string& name) {
+  const std::string t = field_text(spec, name);
+  return t == "inf" ? "∞" : t;
+}
+
+bool is_crowd_column(const std::string& name) {
+  return name == "crowd_index" || name == "crowd_seed" || name == "run_seed";
+}
+
+std::string key_without(const RunSpec& spec, const std::vector<std::string>& dropped) {
+  std::string key;
+  spec.visit([&](const char* name, const auto&) {
+    if (std::find(dropped.begin(), dropped.end(), name) != dropped.end() || is_crowd_column(name)) return;
+    key += std::string(name) + "=" + field_text(spec, name) + ";";
+  });
+  return key;
+}
+
+std::string row(const std::vector<std::string>& cells) {
+  std::string s = "|";
+  for (const auto& c : cells) s += " " + c + " |";
+  return s + "\n";
+}
+
+std::string table_head(const std::vector<std::string>& headings) {
+  std::string s = row(headings) + "|";
+  for (std::size_t i = 0; i < headings.size(); ++i) s += "---|";
+  return s + "\n";
+}
+
+bool contains(const std::vector<std::string>& v, const std::string& x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+
+std::vector<double> sorted_unique(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+}  // namespace
+
+double fov_radius_min(double horizon, double crowd_speed, double reference_speed) {
+  return horizon * (crowd_speed + reference_speed);
+}
+
+RunSpec cell_of(const RunSpec& spec) {
+  RunSpec c = spec;
+  c.crowd_index = 0;
+  c.crowd_seed = 0;
+  c.run_seed = 0;
+  return c;
+}
+
+std::vector<CellStats> summarize_cells(const std::vector<RunRow>& input) {
+  std::vector<const RunRow*> rows;
+  for (const auto& r : input) rows.push_back(&r);
+  std::stable_sort(rows.begin(), rows.end(), [](const RunRow* a, const RunRow* b) { return a->run_index < b->run_index; });
+  std::map<std::string, std::size_t> index;
+  std::vector<std::vector<const RunRow*>> groups;
+  std::vector<RunSpec> cells;
+  for (const RunRow* r : rows) {
+    const RunSpec c = cell_of(r->spec);
+    const std::string key = canonical_text(c);
+    auto it = index.find(key);
+    if (it == index.end()) {
+      it = index.emplace(key, groups.size()).first;
+      groups.emplace_back();
+      cells.push_back(c);
+    }
+    groups[it->second].push_back(r);
+  }
+  std::vector<CellStats> out;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    CellStats s;
+    s.cell = cells[g];
+    s.runs = static_cast<Index>(groups[g].size());
+    Index failures = 0, successes = 0, false_alarms = 0;
+    std::vector<double> anticipation, robot_v, person_v, first_alarm, solve_median, iterations;
+    for (const RunRow* r : groups[g]) {
+      const RunRecord& rec = r->record;
+      if (rec.outcome == Outcome::kSuccess) {
+        ++successes;
+        if (rec.false_alarm) ++false_alarms;
+      } else {
+        ++failures;
+        if (rec.anticipation_time) anticipation.push_back(*rec.anticipation_time);
+      }
+      if (rec.outcome == Outcome::kCollision) {
+        ++s.collisions;
+        if (rec.collision_robot_velocity) robot_v.push_back(*rec.collision_robot_velocity);
+        if (rec.collision_person_velocity) person_v.push_back(*rec.collision_person_velocity);
+      }
+      if (rec.outcome == Outcome::kFall) ++s.falls;
+      if (rec.first_alarm_time) first_alarm.push_back(*rec.first_alarm_time);
+      solve_median.push_back(rec.solve_time_median_us);
+      iterations.push_back(rec.iterations_median);
+      s.solve_time_p95_max_us = std::max(s.solve_time_p95_max_us, rec.solve_time_p95_us);
+      s.solve_time_max_us = std::max(s.solve_time_max_us, rec.solve_time_max_us);
+    }
+    s.failure_rate = wilson_interval(failures, s.runs);
+    s.collision_rate = wilson_interval(s.collisions, s.runs);
+    s.fall_rate = wilson_interval(s.falls, s.runs);
+    s.false_alarm_rate = wilson_interval(false_alarms, successes);
+    s.anticipation_median = median(anticipation);
+    s.anticipation_p25 = quantile(anticipation, 0.25);
+    s.anticipation_p75 = quantile(anticipation, 0.75);
+    s.collision_robot_velocity_median = median(robot_v);
+    s.collision_person_velocity_median = median(person_v);
+    s.first_alarm_median = median(first_alarm);
+    s.solve_time_median_us = median(solve_median);
+    s.iterations_median = median(iterations);
+    s.fov_radius_min = fov_radius_min(s.cell.horizon, s.cell.crowd_speed);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<PairedComparison> compare_strategies(const std::vector<RunRow>& rows) {
+  // context → strategy → crowd index → failed
+  std::map<std::string, RunSpec> contexts;
+  std::vector<std::string> context_order;
+  std::map<std::string, std::map<std::string, std::map<Index, bool>>> failed;
+  std::vector<std::string> strategy_order;
+  std::vector<const RunRow*> sorted;
+  for (const auto& r : rows) sorted.push_back(&r);
+  std::stable_sort(sorted.begin(), sorted.end(), [](const RunRow* a, const RunRow* b) { return a->run_index < b->run_index; });
+  for (const RunRow* r : sorted) {
+    RunSpec context = cell_of(r->spec);
+    context.strategy = "";
+    const std::string key = canonical_text(context);
+    if (contexts.emplace(key, context).second) context_order.push_back(key);
+    if (!contains(strategy_order, r->spec.strategy)) strategy_order.push_back(r->spec.strategy);
+    failed[key][r->spec.strategy][r->spec.crowd_index] = r->record.outcome != Outcome::kSuccess;
+  }
+  std::vector<PairedComparison> out;
+  for (const auto& key : context_order) {
+    const auto& by_strategy = failed[key];
+    for (std::size_t i = 0; i < strategy_order.size(); ++i) {
+      for (std::size_t j = i + 1; j < strategy_order.size(); ++j) {
+        const auto a = by_strategy.find(strategy_order[i]);
+        const auto b = by_strategy.find(strategy_order[j]);
+        if (a == by_strategy.end() || b == by_strategy.end()) continue;
+        PairedComparison p;
+        p.context = contexts[key];
+        p.strategy_a = strategy_order[i];
+        p.strategy_b = strategy_order[j];
+        for (const auto& [crowd, a_failed] : a->second) {
+          const auto other = b->second.find(crowd);
+          if (other == b->second.end()) continue;
+          ++p.pairs;
+          const bool b_failed = other->second;
+          if (a_failed && b_failed) ++p.both_fail;
+          if (a_failed && !b_failed) ++p.only_a_fails;
+          if (!a_failed && b_failed) ++p.only_b_fails;
+          if (!a_failed && !b_failed) ++p.neither_fails;
+        }
+        if (p.pairs == 0) continue;
+        p.p_value = mcnemar_exact_p(p.only_a_fails, p.only_b_fails);
+        out.push_back(p);
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> varying_settings(const std::vector<RunRow>& rows) {
+  std::vector<std::string> out;
+  RunSpec{}.visit([&](const char* name, const auto&) {
+    if (is_crowd_column(name)) return;
+    std::set<std::string> values;
+    for (const auto& r : rows) values.insert(field_text(r.spec, name));
+    if (values.size() > 1) out.emplace_back(name);
+  });
+  return out;
+}
+
+std::string cells_csv_text(const std::vector<CellStats>& cells) {
+  std::vector<std::string> setting_names;
+  RunSpec{}.visit([&](const char* name, const auto&) {
+    if (!is_crowd_column(name)) setting_names.emplace_back(name);
+  });
+  std::string out;
+  for (const auto& n : setting_names) out += n + ",";
+  out += "runs,failures,collisions,falls,failure_rate,failure_rate_lower,failure_rate_upper,collision_rate,"
+         "collision_rate_lower,collision_rate_upper,fall_rate,fall_rate_lower,fall_rate_upper,successes,false_alarms,"
+         "false_alarm_rate,false_alarm_rate_lower,false_alarm_rate_upper,anticipation_median,anticipation_p25,"
+         "anticipation_p75,collision_robot_velocity_median,collision_person_velocity_median,first_alarm_median,"
+         "solve_time_median_us,solve_time_p95_max_us,solve_time_max_us,iterations_median,fov_radius_min\n";
+  const auto num = [](double v) { return std::isnan(v) ? std::string() : text::number(v); };
+  const auto rate = [&](const RateInterval& r) {
+    return r.trials == 0 ? std::string(",,") : num(r.rate) + "," + num(r.lower) + "," + num(r.upper);
+  };
+  for (const CellStats& c : cells) {
+    for (const auto& n : setting_names) out += field_text(c.cell, n) + ",";
+    out += std::to_string(c.runs) + "," + std::to_string(c.failure_rate.successes) + "," + std::to_string(c.collisions) +
+           "," + std::to_string(c.falls) + "," + rate(c.failure_rate) + "," + rate(c.collision_rate) + "," +
+           rate(c.fall_rate) + "," + std::to_string(c.false_alarm_rate.trials) + "," +
+           std::to_string(c.false_alarm_rate.successes) + "," + rate(c.false_alarm_rate) + "," +
+           num(c.anticipation_median) + "," + num(c.anticipation_p25) + "," + num(c.anticipation_p75) + "," +
+           num(c.collision_robot_velocity_median) + "," + num(c.collision_person_velocity_median) + "," +
+           num(c.first_alarm_median) + "," + num(c.solve_time_median_us) + "," + num(c.solve_time_p95_max_us) + "," +
+           num(c.solve_time_max_us) + "," + num(c.iterations_median) + "," + num(c.fov_radius_min) + "\n";
+  }
+  return out;
+}
+
+std::string paired_csv_text(const std::vector<PairedComparison>& pairs) {
+  std::vector<std::string> names;
+  RunSpec{}.visit([&](const char* name, const auto&) {
+    if (!is_crowd_column(name) && std::string(name) != "strategy") names.emplace_back(name);
+  });
+  std::string out;
+  for (const auto& n : names) out += n + ",";
+  out += "strategy_a,strategy_b,pairs,both_fail,only_a_fails,only_b_fails,neither_fails,mcnemar_p\n";
+  for (const auto& p : pairs) {
+    for (const auto& n : names) out += field_text(p.context, n) + ",";
+    out += p.strategy_a + "," + p.strategy_b + "," + std::to_string(p.pairs) + "," + std::to_string(p.both_fail) + "," +
+           std::to_string(p.only_a_fails) + "," + std::to_string(p.only_b_fails) + "," +
+           std::to_string(p.neither_fails) + "," + text::number(p.p_value) + "\n";
+  }
+  return out;
+}
+
+std::string report_markdown(const Manifest& manifest, const std::vector<RunRow>& rows,
+                            const std::vector<std::string>& plots) {
+  const std::vector<CellStats> cells = summarize_cells(rows);
+  const std::vector<std::string> varying = varying_settings(rows);
+  std::vector<std::string> all_settings;
+  RunSpec{}.visit([&](const char* name, const auto&) {
+    if (!is_crowd_column(name)) all_settings.emplace_back(name);
+  });
+  std::string md;
+  md += "# Sweep report\n\n";
+  md += "Written by `crowdwalk report` from `runs.csv` and `manifest.json` (doc/eval.md). Rates are given in % with "
+        "their 95 % Wilson score interval in brackets; medians are over the runs where the quantity exists.\n\n";
+  md += "| | |\n|---|---|\n";
+  md += "| sweep file | `" + manifest.sweep_source + "` |\n";
+  md += "| sweep hash | `" + manifest.sweep_hash + "` |\n";
+  md += "| program | " + manifest.program_version + " |\n";
+  md += "| runs | " + std::to_string(rows.size()) + " of " + std::to_string(manifest.total_runs) +
+        (manifest.complete ? " (complete)" : " (incomplete)") + " |\n";
+  if (!manifest.merged_from.empty()) md += "| merged from | " + std::to_string(manifest.merged_from.size()) + " shards |\n";
+  std::set<Index> crowd_indices;
+  for (const auto& r : rows) crowd_indices.insert(r.spec.crowd_index);
+  md += "| crowds per (M, ṁˣ) | " + std::to_string(crowd_indices.size()) + " |\n";
+  if (manifest.wall_seconds > 0.0) md += "| wall time | " + fixed(manifest.wall_seconds, 1) + " s |\n";
+  md += "\n";
+  if (rows.empty()) return md + "No runs.\n";
+
+  // Fixed and varying settings.
+  md += "**Fixed settings:** ";
+  bool first = true;
+  for (const auto& n : all_settings) {
+    if (contains(varying, n)) continue;
+    md += (first ? "" : ", ") + label(n) + " = " + shown(rows.front().spec, n);
+    first = false;
+  }
+  md += ".  \n**Varying:** ";
+  if (varying.empty()) md += "nothing (one cell)";
+  for (std::size_t i = 0; i < varying.size(); ++i) md += (i == 0 ? "" : ", ") + label(varying[i]);
+  md += ".\n\n";
+
+  // Outcome totals.
+  Index successes = 0, collisions = 0, falls = 0, false_alarms = 0;
+  for (const auto& r : rows) {
+    successes += r.record.outcome == Outcome::kSuccess;
+    collisions += r.record.outcome == Outcome::kCollision;
+    falls += r.record.outcome == Outcome::kFall;
+    false_alarms += r.record.false_alarm;
+  }
+  md += "Outcomes over every run: " + std::to_string(successes) + " successes, " + std::to_string(collisions) +
+        " collisions, " + std::to_string(falls) + " falls; false alarms (an alarm in a run without failure): " +
+        std::to_string(false_alarms) + ".\n\n";
+
+  // The cell table.
+  md += "## Outcomes per cell\n\n";
+  std::vector<std::string> head;
+  for (const auto& n : varying) head.push_back(label(n));
+  for (const char* h : {"runs", "failure %", "collision %", "fall %", "false alarm % (of successes)",
+                        "median anticipation [s]", "median collision velocity robot / person [m/s]"}) {
+    head.emplace_back(h);
+  }
+  md += table_head(head);
+  for (const CellStats& c : cells) {
+    std::vector<std::string> line;
+    for (const auto& n : varying) line.push_back(shown(c.cell, n));
+    line.push_back(std::to_string(c.runs));
+    line.push_back(percent(c.failure_rate));
+    line.push_back(percent(c.collision_rate));
+    line.push_back(percent(c.fall_rate));
+    line.push_back(percent(c.false_alarm_rate));
+    line.push_back(fixed(c.anticipation_median, 2));
+    line.push_back(c.collisions == 0 ? "–"
+                                     : fixed(c.collision_robot_velocity_median, 2) + " / " +
+                                           fixed(c.collision_person_velocity_median, 2));
+    md += row(line);
+  }
+  md += "\n";
+
+  // Fig. 4 analogue: failure rate and median anticipation time against R, per (H, ṁˣ).
+  if (contains(varying, "fov_radius")) {
+    md += "## Fig. 4 analogue: failure rate and anticipation time against the field of view\n\n";
+    md += "R_min = H(ṁˣ + ċˣ_ref), eq. (12), with ċˣ_ref = " + text::number(kReferenceSpeedX) +
+          " m/s. Below R_min the anticipation time should grow linearly with R, above it equal H. "
+          "A `*` marks R ≥ R_min.\n\n";
+    std::map<std::string, std::vector<const CellStats*>> panels;
+    std::vector<std::string> panel_order;
+    for (const CellStats& c : cells) {
+      const std::string key = key_without(c.cell, {"fov_radius", "horizon", "crowd_speed"});
+      if (!panels.count(key)) panel_order.push_back(key);
+      panels[key].push_back(&c);
+    }
+    for (const auto& key : panel_order) {
+      const auto& panel = panels[key];
+      const RunSpec& any = panel.front()->cell;
+      std::string title;
+      for (const auto& n : varying) {
+        if (n == "fov_radius" || n == "horizon" || n == "crowd_speed") continue;
+        title += (title.empty() ? "" : ", ") + label(n) + " = " + shown(any, n);
+      }
+      if (!title.empty()) md += "### " + title + "\n\n";
+      std::vector<double> radii, horizons, speeds;
+      for (const CellStats* c : panel) {
+        radii.push_back(c->cell.fov_radius);
+        horizons.push_back(c->cell.horizon);
+        speeds.push_back(c->cell.crowd_speed);
+      }
+      radii = sorted_unique(radii);
+      horizons = sorted_unique(horizons);
+      speeds = sorted_unique(speeds);
+      for (const bool anticipation : {false, true}) {
+        std::vector<std::string> h{"R [m]"};
+        for (const double H : horizons) {
+          for (const double v : speeds) {
+            h.push_back("H " + text::number(H) + ", ṁˣ " + text::number(v) + " (R_min " +
+                        fixed(fov_radius_min(H, v), 2) + ")");
+          }
+        }
+        md += (anticipation ? "Median anticipation time [s] (over failures):\n\n" : "Failure rate [%]:\n\n");
+        md += table_head(h);
+        for (const double R : radii) {
+          std::vector<std::string> line{std::isinf(R) ? "∞" : text::number(R)};
+          for (const double H : horizons) {
+            for (const double v : speeds) {
+              const CellStats* found = nullptr;
+              for (const CellStats* c : panel) {
+                if (c->cell.fov_radius == R && c->cell.horizon == H && c->cell.crowd_speed == v) found = c;
+              }
+              if (found == nullptr) {
+                line.emplace_back("");
+                continue;
+              }
+              const std::string mark = R >= found->fov_radius_min - 1e-12 ? " *" : "";
+              line.push_back(anticipation ? fixed(found->anticipation_median, 2) + mark
+                                          : percent(found->failure_rate) + mark);
+            }
+          }
+          md += row(line);
+        }
+        md += "\n";
+      }
+    }
+  }
+
+  // Tables IV–V analogue.
+  const bool errors_vary = contains(varying, "position_error") || contains(varying, "velocity_error");
+  if (errors_vary || !contains(varying, "fov_radius")) {
+    md += "## Tables IV–V analogue: failures and collision velocities per strategy and uncertainty\n\n";
+    md += "Collision velocities are along n, the unit vector from the robot to the person at the collision: robot ċ·n "
+          "(negative: moving away), person −ṁ·n (positive: approaching); medians over collisions, `–` without any.\n\n";
+    std::vector<std::string> others;
+    for (const auto& n : varying) {
+      if (n != "strategy" && n != "position_error" && n != "velocity_error") others.push_back(n);
+    }
+    std::vector<std::string> strategy_order;
+    for (const CellStats& c : cells) {
+      if (!contains(strategy_order, c.cell.strategy)) strategy_order.push_back(c.cell.strategy);
+    }
+    for (const auto& s : strategy_order) {
+      md += "### " + s + "\n\n";
+      std::vector<std::string> h;
+      for (const auto& n : others) h.push_back(label(n));
+      for (const char* x : {"‖m̃‖ [m]", "‖ṁ̃‖ [m/s]", "robot [m/s]", "person [m/s]", "collisions %", "falls %",
+                            "failure rate %"}) {
+        h.emplace_back(x);
+      }
+      md += table_head(h);
+      for (const CellStats& c : cells) {
+        if (c.cell.strategy != s) continue;
+        std::vector<std::string> line;
+        for (const auto& n : others) line.push_back(shown(c.cell, n));
+        line.push_back(text::number(c.cell.position_error));
+        line.push_back(text::number(c.cell.velocity_error));
+        line.push_back(c.collisions == 0 ? "–" : fixed(c.collision_robot_velocity_median, 2));
+        line.push_back(c.collisions == 0 ? "–" : fixed(c.collision_person_velocity_median, 2));
+        line.push_back(percent(c.collision_rate));
+        line.push_back(percent(c.fall_rate));
+        line.push_back(percent(c.failure_rate));
+        md += row(line);
+      }
+      md += "\n";
+    }
+  }
+
+  // Paired comparisons.
+  const auto pairs = compare_strategies(rows);
+  md += "## Paired comparisons of strategies on the same crowds\n\n";
+  if (pairs.empty()) {
+    md += "One strategy only: nothing to pair.\n\n";
+  } else {
+    md += "Every strategy runs on the same stored crowds with the same perception seed (common random numbers). For "
+          "each pair (A, B) and each setting of the rest: crowds where only A fails, only B fails, both; p is the exact "
+          "two-sided McNemar test on the discordant crowds (small p: the failure rates differ).\n\n";
+    std::vector<std::string> context_names;
+    for (const auto& n : varying) {
+      if (n != "strategy") context_names.push_back(n);
+    }
+    std::vector<std::string> h;
+    for (const auto& n : context_names) h.push_back(label(n));
+    for (const char* x : {"A", "B", "crowds", "only A fails", "only B fails", "both fail", "McNemar p"}) h.emplace_back(x);
+    md += table_head(h);
+    for (const auto& p : pairs) {
+      std::vector<std::string> line;
+      for (const auto& n : context_names) line.push_back(shown(p.context, n));
+      line.push_back(p.strategy_a);
+      line.push_back(p.strategy_b);
+      line.push_back(std::to_string(p.pairs));
+      line.push_back(std::to_string(p.only_a_fails));
+      line.push_back(std::to_string(p.only_b_fails));
+      line.push_back(std::to_string(p.both_fail));
+      char buffer[32];
+      std::snprintf(buffer, sizeof buffer, p.p_value < 1e-3 ? "%.1e" : "%.3f", p.p_value);
+      line.emplace_back(buffer);
+      md += row(line);
+    }
+    md += "\n";
+  }
+
+  // False alarms and anticipation times, per strategy and horizon.
+  md += "## False alarms and anticipation times\n\n";
+  md += "Anticipation time = failure time − the start of the alarm still standing before the failure (0 when none). "
+        "`= H`: the share of failures anticipated by the full horizon (to 1 ms).\n\n";
+  md += table_head({"strategy", "H [s]", "successes", "false alarms %", "failures", "min", "p25", "median", "p75",
+                    "max", "= H %", "no alarm %"});
+  std::vector<std::pair<std::string, double>> groups;
+  for (const CellStats& c : cells) {
+    const std::pair<std::string, double> g{c.cell.strategy, c.cell.horizon};
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  }
+  for (const auto& [strategy, H] : groups) {
+    Index ok = 0, fa = 0;
+    std::vector<double> ant;
+    for (const auto& r : rows) {
+      if (r.spec.strategy != strategy || r.spec.horizon != H) continue;
+      if (r.record.outcome == Outcome::kSuccess) {
+        ++ok;
+        fa += r.record.false_alarm;
+      } else if (r.record.anticipation_time) {
+        ant.push_back(*r.record.anticipation_time);
+      }
+    }
+    const auto share = [&](auto predicate) {
+      if (ant.empty()) return std::string("–");
+      const auto k = std::count_if(ant.begin(), ant.end(), predicate);
+      return fixed(100.0 * static_cast<double>(k) / static_cast<double>(ant.size()), 1);
+    };
+    md += row({strategy, text::number(H), std::to_string(ok), percent(wilson_interval(fa, ok)),
+               std::to_string(ant.size()), fixed(quantile(ant, 0.0), 2), fixed(quantile(ant, 0.25), 2),
+               fixed(median(ant), 2), fixed(quantile(ant, 0.75), 2), fixed(quantile(ant, 1.0), 2),
+               share([&](double a) { return std::abs(a - H) <= 1e-3; }), share([](double a) { return a == 0.0; })});
+  }
+  md += "\n";
+
+  // Sensitivity to d0.
+  md += "## Sensitivity to d0\n\n";
+  if (!contains(varying, "d0")) {
+    md += "d0 = " + shown(rows.front().spec, "d0") +
+          " m in every run: this sweep does not show how the results move with d0 (the paper does not give d0; "
+          "formulation §3 C). Give several values to grid.d0, e.g. `scenarios/d0-sensitivity.yaml`.\n\n";
+  } else {
+    md += "Failure rate per strategy and d0, pooled over the other settings of the sweep.\n\n";
+    std::vector<double> d0s;
+    for (const auto& r : rows) d0s.push_back(r.spec.d0);
+    d0s = sorted_unique(d0s);
+    std::vector<std::string> h{"strategy"};
+    for (const double d : d0s) h.push_back("d0 = " + text::number(d) + " m");
+    md += table_head(h);
+    std::vector<std::string> strategies;
+    for (const auto& r : rows) {
+      if (!contains(strategies, r.spec.strategy)) strategies.push_back(r.spec.strategy);
+    }
+    for (const auto& s : strategies) {
+      std::vector<std::string> line{s};
+      for (const double d : d0s) {
+        Index n = 0, f = 0;
+        for (const auto& r : rows) {
+          if (r.spec.strategy == s && r.spec.d0 == d) {
+            ++n;
+            f += r.record.outcome != Outcome::kSuccess;
+          }
+        }
+        line.push_back(percent(wilson_interval(f, n)));
+      }
+      md += row(line);
+    }
+    md += "\n";
+  }
+
+  // Solver times.
+  md += "## Solver\n\n";
+  md += "Per strategy and horizon: the median over runs of each run's median solve time, the largest per-run p95 and "
+        "maximum, and the median of the runs' median iteration counts. Timings depend on the machine's load; they are "
+        "the only columns of runs.csv that are not reproducible.\n\n";
+  md += table_head({"strategy", "H [s]", "median [µs]", "largest p95 [µs]", "max [µs]", "median iterations"});
+  for (const auto& [strategy, H] : groups) {
+    std::vector<double> med, iters;
+    double p95 = 0.0, mx = 0.0;
+    for (const auto& r : rows) {
+      if (r.spec.strategy != strategy || r.spec.horizon != H) continue;
+      med.push_back(r.record.solve_time_median_us);
+      iters.push_back(r.record.iterations_median);
+      p95 = std::max(p95, r.record.solve_time_p95_us);
+      mx = std::max(mx, r.record.solve_time_max_us);
+    }
+    md += row({strategy, text::number(H), fixed(median(med), 0), fixed(p95, 0), fixed(mx, 0), fixed(median(iters), 1)});
+  }
+  md += "\n";
+
+  if (!plots.empty()) {
+    md += "## Plots\n\n";
+    for (const auto& p : plots) md += "![" + p + "](" + p + ")\n\n";
+  }
+  md += "Data: `cells.csv` (one row per cell, every rate with its interval) and `paired.csv` beside this file; "
+        "columns in doc/runs-columns.md.\n";
+  return md;
+}
+
+}  // namespace crowdwalk::eval

@@ -1,0 +1,31 @@
+#include "crowdwalk/eval/run_spec.hpp"
+
+#include <type_traits>
+
+#include "crowdwalk/core/random.hpp"
+#include "crowdwalk/eval/sha256.hpp"
+#include "text.hpp"
+
+namespace crowdwalk::eval {
+
+std::string canonical_text(const RunSpec& spec) {
+  std::string out;
+  spec.visit([&](const char* name, const auto& field) {
+    using T = std::decay_t<decltype(field)>;
+    if (!out.empty()) out += ';';
+    out += name;
+    out += '=';
+    if constexpr (std::is_same_v<T, std::string>) {
+      out += field;
+    } else {
+      out += text::number(field);
+    }
+  });
+  return out;
+}
+
+std::string run_id(const RunSpec& spec) { return sha256_hex(canonical_text(spec)).substr(0, 16); }
+
+std::uint64_t run_seed_for_crowd(std::uint64_t crowd_seed) { return derive_seed(crowd_seed, 1); }
+
+}  // namespace crowdwalk::eval

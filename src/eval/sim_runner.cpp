@@ -1,0 +1,113 @@
+#include "crowdwalk/eval/sim_runner.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/sim/simulation.hpp"
+
+namespace crowdwalk::eval {
+
+sim::Scenario sweep_base_scenario(const SweepSpec& spec) {
+  if (spec.scenario_path.empty()) return sim::Scenario{};
+  const std::string where = spec.source + ": scenario: " + spec.scenario_path;
+  // The keys the sweep sets itself must not be in the base (they would be silently overridden).
+  try {
+    const YAML::Node root = YAML::Load(spec.scenario_text);
+    const auto refuse = [&](const char* section, const char* key, const char* by) {
+      const YAML::Node s = root[section];
+      if (!s.IsDefined()) return;
+      if (key == nullptr || (s.IsMap() && s[key].IsDefined())) {
+        throw InvalidInput(where + ": " + section + (key ? std::string(".") + key : std::string()) +
+                           ": expected no value in a sweep's base scenario (" + by + " sets it), got one");
+      }
+    };
+    if (root.IsMap()) {
+      refuse("crowd", nullptr, "the sweep's stored crowd sets");
+      refuse("perception", nullptr, "grid.fov_radius and grid.uncertainty");
+      refuse("strategy", "name", "grid.strategy");
+      refuse("strategy", "min_separation", "grid.d0");
+      refuse("controller", "horizon", "grid.horizon");
+      refuse("simulation", "duration", "the sweep's duration");
+      refuse("simulation", "seed", "the run's seed");
+    }
+  } catch (const YAML::Exception&) {
+    // parse_scenario below reports the syntax error with its position.
+  }
+  return sim::parse_scenario(spec.scenario_text, spec.scenario_path);
+}
+
+sim::Scenario run_scenario(const sim::Scenario& base, const RunSpec& spec) {
+  sim::Scenario s = base;
+  s.use_strategy = true;
+  s.strategy.name = spec.strategy;
+  s.strategy.min_separation = spec.d0;
+  s.controller.horizon = spec.horizon;
+  s.perception.fov_radius = spec.fov_radius;
+  s.perception.position_error_bound = spec.position_error;
+  s.perception.velocity_error_bound = spec.velocity_error;
+  s.simulation.duration = spec.duration;
+  s.simulation.seed = spec.run_seed;
+  s.crowd = sim::CrowdSource{};  // the run's stored crowd is given to the simulation
+  return s;
+}
+
+RunRecord record_of(const sim::RunSummary& s) {
+  RunRecord r;
+  switch (s.outcome) {
+    case sim::Outcome::kSuccess:
+      r.outcome = Outcome::kSuccess;
+      break;
+    case sim::Outcome::kCollision:
+      r.outcome = Outcome::kCollision;
+      break;
+    case sim::Outcome::kFall:
+      r.outcome = Outcome::kFall;
+      break;
+  }
+  const bool failed = r.outcome != Outcome::kSuccess;
+  r.failure_type = std::string(sim::to_string(s.failure_type));
+  if (failed) {
+    r.failure_time = s.failure_time;
+    r.anticipation_time = s.anticipation_time;
+  }
+  r.first_alarm_time = s.first_alarm_time;
+  r.false_alarm = s.false_alarm;
+  r.alarm_cycles = s.alarm_cycles;
+  r.collision_robot_velocity = s.collision_robot_velocity;
+  r.collision_person_velocity = s.collision_person_velocity;
+  if (r.outcome == Outcome::kCollision) {
+    r.collided_person = s.collided_person;
+    r.collision_distance = s.collision_distance;
+  }
+  if (std::isfinite(s.min_distance)) r.min_distance = s.min_distance;
+  r.end_time = s.end_time;
+  r.final_com_x = s.final_com.x();
+  r.final_com_y = s.final_com.y();
+  r.mean_velocity_x = s.mean_velocity.x();
+  r.mean_velocity_y = s.mean_velocity.y();
+  r.max_cop_violation = s.max_cop_violation;
+  r.max_leg_excess = s.max_leg_excess;
+  r.cycles = s.cycles;
+  r.solves = s.solves;
+  r.steps = s.steps;
+  r.solver_not_solved = s.solver_not_solved;
+  r.iterations_median = s.iterations_median;
+  r.iterations_max = s.iterations_max;
+  r.solve_time_median_us = s.solve_time_median_us;
+  r.solve_time_p95_us = s.solve_time_p95_us;
+  r.solve_time_max_us = s.solve_time_max_us;
+  r.cycle_time_median_us = s.cycle_time_median_us;
+  return r;
+}
+
+void SimRunner::check(const RunSpec& spec) const { run_scenario(base_, spec).validate(); }
+
+RunRecord SimRunner::run(const RunSpec& spec, const crowd::Crowd& crowd) {
+  sim::Simulation simulation(run_scenario(base_, spec), crowd);
+  const sim::RunResult result = simulation.run();
+  return record_of(result.summary);
+}
+
+}  // namespace crowdwalk::eval

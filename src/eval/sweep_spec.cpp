@@ -1,0 +1,412 @@
+#include "crowdwalk/eval/sweep_spec.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/eval/sha256.hpp"
+#include "crowdwalk/eval/journal.hpp"
+#include "crowdwalk/strategies/registry.hpp"
+#include "text.hpp"
+
+namespace crowdwalk::eval {
+
+namespace {
+
+constexpr Index kMaxRuns = 100'000'000;
+constexpr Index kMaxCrowds = 1'000'000;
+
+const std::vector<std::string> kTopKeys{"name", "description", "seed", "crowds", "duration", "scenario", "crowd", "grid"};
+const std::vector<std::string> kGridKeys{"strategy",       "horizon",        "fov_radius", "crowd_speed",
+                                         "crowd_size",     "uncertainty",    "position_error",
+                                         "velocity_error", "d0"};
+// The CrowdSettings fields that the grid sets, not the `crowd` section.
+const std::vector<std::string> kGridCrowdFields{"size", "crowd_speed", "min_initial_distance"};
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+std::string describe(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Sequence:
+      return node.size() == 0 ? "an empty list" : "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Scalar:
+      return "'" + node.Scalar() + "'";
+    default:
+      return "nothing";
+  }
+}
+
+std::optional<double> yaml_number(const YAML::Node& node) {
+  if (!node.IsScalar()) return std::nullopt;
+  const std::string& s = node.Scalar();
+  if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "+.inf" || s == "+.Inf" || s == "+.INF") return HUGE_VAL;
+  if (s == "-.inf" || s == "-.Inf" || s == "-.INF") return -HUGE_VAL;
+  return text::parse_double(s);
+}
+
+class Parser {
+ public:
+  explicit Parser(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& message) const { throw InvalidInput(source_ + ": " + message); }
+
+  void check_keys(const YAML::Node& map, const std::string& prefix, const std::vector<std::string>& known) const {
+    for (const auto& entry : map) {
+      const std::string key = entry.first.Scalar();
+      if (std::find(known.begin(), known.end(), key) == known.end()) {
+        fail("unknown key '" + prefix + key + "' (expected one of: " + join(known) + ")");
+      }
+    }
+  }
+
+  // A list of items: a YAML list, a single scalar, or (numbers only) a range {from, to, step}.
+  std::vector<YAML::Node> items(const YAML::Node& node, const std::string& key) const {
+    if (node.IsScalar()) return {node};
+    if (node.IsSequence()) {
+      if (node.size() == 0) fail(key + ": expected a non-empty list, got an empty list");
+      std::vector<YAML::Node> out;
+      for (const auto& item : node) out.push_back(item);
+      return out;
+    }
+    fail(key + ": expected a list, got " + describe(node));
+  }
+
+  std::vector<double> numbers(const YAML::Node& node, const std::string& key, const std::string& expected,
+                              bool (*ok)(double)) const {
+    std::vector<double> values;
+    if (node.IsMap()) {
+      values = range(node, key);
+    } else {
+      const auto list = items(node, key);
+      for (std::size_t i = 0; i < list.size(); ++i) {
+        const auto v = yaml_number(list[i]);
+        if (!v) fail(key + "[" + std::to_string(i) + "]: expected " + expected + ", got " + describe(list[i]));
+        values.push_back(*v);
+      }
+    }
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (!ok(values[i])) {
+        fail(key + "[" + std::to_string(i) + "]: expected " + expected + ", got " + text::number(values[i]));
+      }
+    }
+    distinct(values, key);
+    return values;
+  }
+
+  // {from: a, to: b, step: s}: a, a + s, … ≤ b (+1e-9·s), each rounded to a multiple of 1e-9.
+  std::vector<double> range(const YAML::Node& node, const std::string& key) const {
+    check_keys(node, key + ".", {"from", "to", "step"});
+    const auto get = [&](const char* name) {
+      const YAML::Node child = node[name];
+      const auto v = child.IsDefined() ? yaml_number(child) : std::nullopt;
+      if (!v || !std::isfinite(*v)) {
+        fail(key + "." + name + ": expected a finite number, got " + (child.IsDefined() ? describe(child) : "nothing"));
+      }
+      return *v;
+    };
+    const double from = get("from");
+    const double to = get("to");
+    const double step = get("step");
+    if (!(step > 0.0)) fail(key + ".step: expected a number > 0, got " + text::number(step));
+    if (!(to >= from)) fail(key + ".to: expected a number >= from = " + text::number(from) + ", got " + text::number(to));
+    const double count = std::floor((to - from) / step + 1e-9) + 1.0;
+    if (count > 1e6) fail(key + ": expected a range of at most 1000000 values, got " + text::number(count));
+    std::vector<double> values;
+    for (Index k = 0; k < static_cast<Index>(count); ++k) {
+      values.push_back(std::round((from + static_cast<double>(k) * step) * 1e9) / 1e9);
+    }
+    return values;
+  }
+
+  // O(n log n): ranges may hold a million values. Reports the first value (in file order) seen twice.
+  template <class T>
+  void distinct(const std::vector<T>& values, const std::string& key) const {
+    const auto less = [](const T& a, const T& b) {
+      if constexpr (std::is_same_v<T, UncertaintyPair>) {
+        return std::pair(a.position_error, a.velocity_error) < std::pair(b.position_error, b.velocity_error);
+      } else {
+        return a < b;
+      }
+    };
+    std::vector<std::size_t> order(values.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return less(values[a], values[b]); });
+    std::optional<std::size_t> first_repeat;  // the smallest index of a value that appeared before
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      if (values[order[k]] == values[order[k - 1]] && (!first_repeat || order[k] < *first_repeat)) first_repeat = order[k];
+    }
+    if (!first_repeat) return;
+    const T& v = values[*first_repeat];
+    std::string shown;
+    if constexpr (std::is_same_v<T, std::string>) {
+      shown = "'" + v + "'";
+    } else if constexpr (std::is_same_v<T, UncertaintyPair>) {
+      shown = "[" + text::number(v.position_error) + ", " + text::number(v.velocity_error) + "]";
+    } else {
+      shown = text::number(v);
+    }
+    fail(key + ": expected distinct values, got " + shown + " twice");
+  }
+
+  std::vector<std::string> strategies(const YAML::Node& node, const std::string& key) const {
+    const auto list = items(node, key);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string where = key + "[" + std::to_string(i) + "]";
+      if (!list[i].IsScalar() || strategies::find_strategy(list[i].Scalar()) == nullptr) {
+        fail(where + ": expected one of " + strategies::strategy_names() + ", got " + describe(list[i]));
+      }
+      out.push_back(list[i].Scalar());
+    }
+    distinct(out, key);
+    return out;
+  }
+
+  std::vector<Index> sizes(const YAML::Node& node, const std::string& key) const {
+    const auto list = items(node, key);
+    std::vector<Index> out;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const auto v = list[i].IsScalar() ? text::parse_index(list[i].Scalar()) : std::nullopt;
+      if (!v || *v < 1) fail(key + "[" + std::to_string(i) + "]: expected an integer >= 1, got " + describe(list[i]));
+      out.push_back(*v);
+    }
+    distinct(out, key);
+    return out;
+  }
+
+  std::vector<UncertaintyPair> pairs(const YAML::Node& node, const std::string& key) const {
+    if (node.IsSequence() && node.size() == 0) fail(key + ": expected a non-empty list, got an empty list");
+    if (!node.IsSequence()) fail(key + ": expected a list of [position_error, velocity_error] pairs, got " + describe(node));
+    std::vector<UncertaintyPair> out;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const std::string where = key + "[" + std::to_string(i) + "]";
+      const YAML::Node item = node[i];
+      if (!item.IsSequence() || item.size() != 2) {
+        fail(where + ": expected a pair [position_error, velocity_error], got " + describe(item));
+      }
+      const auto p = yaml_number(item[0]);
+      const auto v = yaml_number(item[1]);
+      if (!p || !std::isfinite(*p) || *p < 0.0) {
+        fail(where + "[0]: expected a position error bound >= 0 [m], got " + (p ? text::number(*p) : describe(item[0])));
+      }
+      if (!v || !std::isfinite(*v) || *v < 0.0) {
+        fail(where + "[1]: expected a velocity error bound >= 0 [m/s], got " + (v ? text::number(*v) : describe(item[1])));
+      }
+      out.push_back({*p, *v});
+    }
+    distinct(out, key);
+    return out;
+  }
+
+  void crowd_section(const YAML::Node& node, crowd::CrowdSettings& settings) const {
+    if (!node.IsMap()) fail("crowd: expected a map of crowd generator settings, got " + describe(node));
+    std::vector<std::string> names;
+    settings.visit([&](const char* name, auto& field) {
+      names.emplace_back(name);
+      const YAML::Node child = node[name];
+      if (!child.IsDefined()) return;
+      const std::string key = std::string("crowd.") + name;
+      if (std::find(kGridCrowdFields.begin(), kGridCrowdFields.end(), name) != kGridCrowdFields.end()) {
+        const char* by = std::string(name) == "size"          ? "grid.crowd_size"
+                         : std::string(name) == "crowd_speed" ? "grid.crowd_speed"
+                                                              : "the largest grid.d0";
+        fail(key + ": expected no value here (" + by + " sets it), got " + describe(child));
+      }
+      using T = std::decay_t<decltype(field)>;
+      if constexpr (std::is_same_v<T, bool>) {
+        if (!child.IsScalar() || (child.Scalar() != "true" && child.Scalar() != "false")) {
+          fail(key + ": expected true or false, got " + describe(child));
+        }
+        field = child.Scalar() == "true";
+      } else if constexpr (std::is_same_v<T, Index>) {
+        const auto v = child.IsScalar() ? text::parse_index(child.Scalar()) : std::nullopt;
+        if (!v) fail(key + ": expected an integer, got " + describe(child));
+        field = *v;
+      } else {
+        const auto v = yaml_number(child);
+        if (!v) fail(key + ": expected a number, got " + describe(child));
+        field = *v;
+      }
+    });
+    std::vector<std::string> allowed;
+    for (const auto& n : names) {
+      if (std::find(kGridCrowdFields.begin(), kGridCrowdFields.end(), n) == kGridCrowdFields.end()) allowed.push_back(n);
+    }
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      if (std::find(names.begin(), names.end(), key) == names.end()) {
+        fail("unknown key 'crowd." + key + "' (expected one of: " + join(allowed) + ")");
+      }
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+bool positive(double v) { return v > 0.0; }  // +inf allowed
+bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+bool nonnegative_finite(double v) { return std::isfinite(v) && v >= 0.0; }
+
+}  // namespace
+
+const std::vector<std::string>& grid_keys() {
+  static const std::vector<std::string> keys{"strategy",    "horizon",    "fov_radius",  "crowd_speed",
+                                             "crowd_size",  "uncertainty", "d0"};
+  return keys;
+}
+
+Index SweepSpec::num_runs() const {
+  return static_cast<Index>(grid.strategy.size() * grid.horizon.size() * grid.fov_radius.size() *
+                            grid.crowd_speed.size() * grid.crowd_size.size() * grid.uncertainty.size() *
+                            grid.d0.size()) *
+         crowds;
+}
+
+crowd::CrowdSettings SweepSpec::crowd_settings(Index crowd_size, double crowd_speed) const {
+  crowd::CrowdSettings s = crowd;
+  s.size = crowd_size;
+  s.crowd_speed = crowd_speed;
+  s.min_initial_distance = grid.d0.empty() ? crowd.min_initial_distance : *std::max_element(grid.d0.begin(), grid.d0.end());
+  return s;
+}
+
+std::string SweepSpec::hash() const {
+  if (scenario_path.empty()) return sha256_hex(text);
+  return sha256_hex(sha256_hex(text) + "\n" + sha256_hex(scenario_text) + "\n");
+}
+
+SweepSpec parse_sweep(std::string_view file_text, std::string_view source_name) {
+  const std::string source(source_name);
+  const Parser p(source);
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(file_text));
+  } catch (const YAML::Exception& e) {
+    throw InvalidInput(source + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                       ": invalid YAML: " + e.msg);
+  }
+  if (!root.IsMap()) p.fail("the file: expected a map of sweep settings, got " + describe(root));
+  p.check_keys(root, "", kTopKeys);
+
+  SweepSpec spec;
+  spec.source = source;
+  spec.text = std::string(file_text);
+  const auto scalar_text = [&](const char* key, std::string& out) {
+    const YAML::Node n = root[key];
+    if (!n.IsDefined()) return;
+    if (!n.IsScalar()) p.fail(std::string(key) + ": expected a text, got " + describe(n));
+    out = n.Scalar();
+  };
+  scalar_text("name", spec.name);
+  scalar_text("description", spec.description);
+  scalar_text("scenario", spec.scenario_path);
+  if (root["scenario"].IsDefined() && spec.scenario_path.empty()) p.fail("scenario: expected a file name, got ''");
+  if (const YAML::Node n = root["seed"]; n.IsDefined()) {
+    const auto v = n.IsScalar() ? text::parse_u64(n.Scalar()) : std::nullopt;
+    if (!v) p.fail("seed: expected an integer >= 0, got " + describe(n));
+    spec.seed = *v;
+  }
+  if (const YAML::Node n = root["crowds"]; n.IsDefined()) {
+    const auto v = n.IsScalar() ? text::parse_index(n.Scalar()) : std::nullopt;
+    if (!v || *v < 1 || *v > kMaxCrowds) {
+      p.fail("crowds: expected an integer in [1, " + std::to_string(kMaxCrowds) + "], got " + describe(n));
+    }
+    spec.crowds = *v;
+  }
+  if (const YAML::Node n = root["duration"]; n.IsDefined()) {
+    const auto v = yaml_number(n);
+    if (!v) p.fail("duration: expected a number > 0 [s], got " + describe(n));
+    if (!positive_finite(*v)) p.fail("duration: expected a number > 0 [s], got " + text::number(*v));
+    spec.duration = *v;
+  }
+  if (const YAML::Node n = root["crowd"]; n.IsDefined()) p.crowd_section(n, spec.crowd);
+
+  const YAML::Node grid = root["grid"];
+  if (!grid.IsDefined() || grid.IsNull()) p.fail("grid: expected a map with at least grid.strategy, got nothing");
+  if (!grid.IsMap()) p.fail("grid: expected a map with at least grid.strategy, got " + describe(grid));
+  p.check_keys(grid, "grid.", kGridKeys);
+  SweepGrid& g = spec.grid;
+  if (!grid["strategy"].IsDefined()) p.fail("grid.strategy: expected a non-empty list of strategies, got nothing");
+  g.strategy = p.strategies(grid["strategy"], "grid.strategy");
+  if (grid["horizon"].IsDefined()) g.horizon = p.numbers(grid["horizon"], "grid.horizon", "a number > 0 [s]", positive_finite);
+  if (grid["fov_radius"].IsDefined()) {
+    g.fov_radius = p.numbers(grid["fov_radius"], "grid.fov_radius", "a number > 0 [m] (or .inf)", positive);
+  }
+  if (grid["crowd_speed"].IsDefined()) {
+    g.crowd_speed = p.numbers(grid["crowd_speed"], "grid.crowd_speed", "a number >= 0 [m/s]", nonnegative_finite);
+  }
+  if (grid["crowd_size"].IsDefined()) g.crowd_size = p.sizes(grid["crowd_size"], "grid.crowd_size");
+  const bool product = grid["position_error"].IsDefined() || grid["velocity_error"].IsDefined();
+  if (grid["uncertainty"].IsDefined()) {
+    if (product) {
+      p.fail(std::string("grid.uncertainty: expected either grid.uncertainty (a list of pairs) or ") +
+             "grid.position_error and grid.velocity_error (their product), got both");
+    }
+    g.uncertainty = p.pairs(grid["uncertainty"], "grid.uncertainty");
+  } else if (product) {
+    std::vector<double> position{0.0};
+    std::vector<double> velocity{0.0};
+    if (grid["position_error"].IsDefined()) {
+      position = p.numbers(grid["position_error"], "grid.position_error", "a number >= 0 [m]", nonnegative_finite);
+    }
+    if (grid["velocity_error"].IsDefined()) {
+      velocity = p.numbers(grid["velocity_error"], "grid.velocity_error", "a number >= 0 [m/s]", nonnegative_finite);
+    }
+    g.uncertainty.clear();
+    for (const double pe : position) {
+      for (const double ve : velocity) g.uncertainty.push_back({pe, ve});
+    }
+  }
+  if (grid["d0"].IsDefined()) g.d0 = p.numbers(grid["d0"], "grid.d0", "a number > 0 [m]", positive_finite);
+
+  // Every crowd set's generator settings must be valid (CrowdSettings::validate).
+  for (const Index m : g.crowd_size) {
+    for (const double v : g.crowd_speed) {
+      try {
+        spec.crowd_settings(m, v).validate();
+      } catch (const InvalidInput& e) {
+        p.fail(std::string("crowd: ") + e.what());
+      }
+    }
+  }
+  // The count, without overflow.
+  double runs = static_cast<double>(spec.crowds);
+  for (const std::size_t n : {g.strategy.size(), g.horizon.size(), g.fov_radius.size(), g.crowd_speed.size(),
+                              g.crowd_size.size(), g.uncertainty.size(), g.d0.size()}) {
+    runs *= static_cast<double>(n);
+  }
+  if (runs > static_cast<double>(kMaxRuns)) {
+    p.fail("grid: expected at most " + std::to_string(kMaxRuns) + " runs, got " + text::number(runs));
+  }
+  return spec;
+}
+
+SweepSpec load_sweep(const std::filesystem::path& path) {
+  SweepSpec spec = parse_sweep(read_text_file(path), path.string());
+  if (!spec.scenario_path.empty()) {
+    const std::filesystem::path scenario = path.parent_path() / spec.scenario_path;
+    try {
+      spec.scenario_text = read_text_file(scenario);
+    } catch (const InvalidInput&) {
+      throw InvalidInput(path.string() + ": scenario: expected a readable scenario file, got '" + spec.scenario_path +
+                         "' (" + scenario.string() + " cannot be read)");
+    }
+  }
+  return spec;
+}
+
+}  // namespace crowdwalk::eval

@@ -1,0 +1,101 @@
+// The expansion of a sweep into runs: count, canonical order, seeds shared by strategies (common
+// random numbers), stable ids (checked against sha256sum of the canonical text), shards.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/crowd/crowd_set.hpp"
+#include "crowdwalk/eval/grid.hpp"
+
+namespace crowdwalk::eval {
+namespace {
+
+const char* const kSweep = R"(
+seed: 11
+crowds: 3
+duration: 2
+grid:
+  strategy: [emergency-stop, relaxed-collisions]
+  fov_radius: [2, 4]
+  crowd_speed: [0.5, 1.0]
+)";
+
+TEST(Grid, CanonicalTextAndIdAreGolden) {
+  const RunSpec spec{};
+  EXPECT_EQ(canonical_text(spec),
+            "strategy=emergency-stop;horizon=1.8;fov_radius=4;crowd_speed=0.5;crowd_size=16;position_error=0;"
+            "velocity_error=0;d0=0.5;crowd_index=0;crowd_seed=0;run_seed=0;duration=20");
+  // printf '<the text above>' | sha256sum | cut -c1-16
+  EXPECT_EQ(run_id(spec), "ac0798737fe0a146");
+  RunSpec other = spec;
+  other.fov_radius = 4.000000000000001;
+  EXPECT_NE(run_id(other), run_id(spec));
+}
+
+TEST(Grid, OrderSeedsAndIds) {
+  const SweepSpec sweep = parse_sweep(kSweep, "g.yaml");
+  const std::vector<PlannedRun> runs = expand_grid(sweep);
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u * 3u);
+  // The crowd index is innermost, then crowd_speed, then fov_radius, then strategy.
+  EXPECT_EQ(runs[0].spec.strategy, "emergency-stop");
+  EXPECT_EQ(runs[1].spec.crowd_index, 1);
+  EXPECT_EQ(runs[3].spec.crowd_speed, 1.0);
+  EXPECT_EQ(runs[3].spec.crowd_index, 0);
+  EXPECT_EQ(runs[6].spec.fov_radius, 4.0);
+  EXPECT_EQ(runs[12].spec.strategy, "relaxed-collisions");
+  std::set<std::string> ids;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const PlannedRun& r = runs[i];
+    EXPECT_EQ(r.index, static_cast<Index>(i));
+    EXPECT_EQ(r.id, run_id(r.spec));
+    EXPECT_EQ(r.spec.duration, 2.0);
+    // Crowd k has the k-th seed of the set, whatever the strategy, R or ṁˣ.
+    EXPECT_EQ(r.spec.crowd_seed, crowd::crowd_set_seed(11, r.spec.crowd_index));
+    EXPECT_EQ(r.spec.run_seed, run_seed_for_crowd(r.spec.crowd_seed));
+    ids.insert(r.id);
+  }
+  EXPECT_EQ(ids.size(), runs.size());
+  // Same text → same runs; the ids do not depend on the order of the grid's lists.
+  const SweepSpec reordered = parse_sweep(R"(
+seed: 11
+crowds: 3
+duration: 2
+grid:
+  strategy: [relaxed-collisions, emergency-stop]
+  fov_radius: [4, 2]
+  crowd_speed: [1.0, 0.5]
+)",
+                                          "g2.yaml");
+  std::set<std::string> reordered_ids;
+  for (const auto& r : expand_grid(reordered)) reordered_ids.insert(r.id);
+  EXPECT_EQ(reordered_ids, ids);
+  EXPECT_EQ(expand_grid(sweep).back().id, runs.back().id);
+}
+
+TEST(Grid, CrowdSetsAndFolders) {
+  const SweepSpec sweep = parse_sweep(kSweep, "g.yaml");
+  const auto sets = crowd_sets(sweep);
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(crowd_set_folder(sets[0]), "crowds/size-16_speed-0.5");
+  EXPECT_EQ(crowd_set_folder(sets[1]), "crowds/size-16_speed-1");
+}
+
+TEST(Grid, Shards) {
+  EXPECT_EQ(parse_shard("1/3"), (Shard{1, 3}));
+  EXPECT_EQ(parse_shard("0/1"), (Shard{0, 1}));
+  EXPECT_TRUE(parse_shard("0/1").whole());
+  EXPECT_TRUE((Shard{1, 3}).contains(4));
+  EXPECT_FALSE((Shard{1, 3}).contains(5));
+  for (const char* bad : {"3/3", "-1/2", "1/0", "1", "a/b", "1/2/3", ""}) {
+    try {
+      (void)parse_shard(bad);
+      ADD_FAILURE() << bad;
+    } catch (const InvalidInput& e) {
+      EXPECT_EQ(std::string(e.what()), "--shard: expected i/n with 0 <= i < n, got '" + std::string(bad) + "'");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace crowdwalk::eval

@@ -1,0 +1,135 @@
+// The report's tables on hand-made rows whose counts are known: per-cell rates and Wilson
+// intervals, medians, paired comparisons (McNemar), the varying settings and report.md sections.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "crowdwalk/eval/report.hpp"
+
+namespace crowdwalk::eval {
+namespace {
+
+RunRow make_row(Index index, const std::string& strategy, double fov, Index crowd, Outcome outcome, double t = 5.0,
+                double anticipation = 1.0) {
+  RunRow r;
+  r.run_index = index;
+  r.spec.strategy = strategy;
+  r.spec.fov_radius = fov;
+  r.spec.crowd_index = crowd;
+  r.spec.crowd_seed = 100 + static_cast<std::uint64_t>(crowd);
+  r.spec.run_seed = 200 + static_cast<std::uint64_t>(crowd);
+  r.run_id = run_id(r.spec);
+  r.record.outcome = outcome;
+  if (outcome != Outcome::kSuccess) {
+    r.record.failure_time = t;
+    r.record.anticipation_time = anticipation;
+    r.record.failure_type = outcome == Outcome::kCollision ? "collision" : "infeasible_leg";
+  }
+  if (outcome == Outcome::kCollision) {
+    r.record.collision_robot_velocity = -0.1 * static_cast<double>(crowd);
+    r.record.collision_person_velocity = 0.5;
+  }
+  r.record.solve_time_median_us = 10.0 * static_cast<double>(crowd + 1);
+  return r;
+}
+
+// Two strategies × two R × 4 crowds. Failures (C collision, F fall, . success):
+//   A, R=2: C C . .     B, R=2: C . . .
+//   A, R=4: C F F .     B, R=4: . . . .   (B has a false alarm on crowd 3 at R=4)
+std::vector<RunRow> rows() {
+  std::vector<RunRow> v;
+  const auto S = Outcome::kSuccess, C = Outcome::kCollision, F = Outcome::kFall;
+  const std::vector<std::vector<Outcome>> table{{C, C, S, S}, {C, F, F, S}, {C, S, S, S}, {S, S, S, S}};
+  Index index = 0;
+  for (int cell = 0; cell < 4; ++cell) {
+    const std::string strategy = cell < 2 ? "emergency-stop" : "relaxed-collisions";
+    const double fov = cell % 2 == 0 ? 2.0 : 4.0;
+    for (Index k = 0; k < 4; ++k) {
+      v.push_back(make_row(index++, strategy, fov, k, table[static_cast<std::size_t>(cell)][static_cast<std::size_t>(k)],
+                           5.0, 0.5 * static_cast<double>(k + 1)));
+    }
+  }
+  RunRecord& fa = v[15].record;
+  fa.false_alarm = true;
+  fa.alarm_cycles = 3;
+  fa.first_alarm_time = 2.0;
+  return v;
+}
+
+TEST(Report, CellRatesIntervalsAndMedians) {
+  const auto cells = summarize_cells(rows());
+  ASSERT_EQ(cells.size(), 4u);
+  const CellStats& a4 = cells[1];
+  EXPECT_EQ(a4.cell.strategy, "emergency-stop");
+  EXPECT_EQ(a4.cell.fov_radius, 4.0);
+  EXPECT_EQ(a4.cell.crowd_index, 0);
+  EXPECT_EQ(a4.runs, 4);
+  EXPECT_EQ(a4.failure_rate.successes, 3);
+  EXPECT_EQ(a4.collisions, 1);
+  EXPECT_EQ(a4.falls, 2);
+  EXPECT_DOUBLE_EQ(a4.failure_rate.rate, 0.75);
+  EXPECT_EQ(a4.failure_rate.lower, wilson_interval(3, 4).lower);
+  EXPECT_DOUBLE_EQ(a4.fall_rate.rate, 0.5);
+  // Anticipation of the failures on crowds 0, 1, 2: 0.5, 1.0, 1.5 → median 1.0.
+  EXPECT_DOUBLE_EQ(a4.anticipation_median, 1.0);
+  EXPECT_DOUBLE_EQ(a4.collision_robot_velocity_median, 0.0);
+  // Solve-time medians 10, 20, 30, 40 µs → 25.
+  EXPECT_DOUBLE_EQ(a4.solve_time_median_us, 25.0);
+  EXPECT_DOUBLE_EQ(a4.fov_radius_min, 1.8 * (0.5 + 0.5));
+  // A, R = 2: collisions on crowds 0, 1 → robot velocities 0, −0.1 → median −0.05.
+  EXPECT_NEAR(cells[0].collision_robot_velocity_median, -0.05, 1e-15);
+  // B, R = 4: no failure (medians NaN), one false alarm among 4 successes.
+  const CellStats& b4 = cells[3];
+  EXPECT_EQ(b4.failure_rate.successes, 0);
+  EXPECT_TRUE(std::isnan(b4.anticipation_median));
+  EXPECT_EQ(b4.false_alarm_rate.successes, 1);
+  EXPECT_EQ(b4.false_alarm_rate.trials, 4);
+}
+
+TEST(Report, PairedComparisonsOnTheSameCrowds) {
+  const auto pairs = compare_strategies(rows());
+  ASSERT_EQ(pairs.size(), 2u);  // one pair of strategies in each of the two R
+  const PairedComparison& r2 = pairs[0];
+  EXPECT_EQ(r2.strategy_a, "emergency-stop");
+  EXPECT_EQ(r2.strategy_b, "relaxed-collisions");
+  EXPECT_EQ(r2.context.fov_radius, 2.0);
+  EXPECT_EQ(r2.context.strategy, "");
+  EXPECT_EQ(r2.pairs, 4);
+  EXPECT_EQ(r2.both_fail, 1);
+  EXPECT_EQ(r2.only_a_fails, 1);
+  EXPECT_EQ(r2.only_b_fails, 0);
+  EXPECT_EQ(r2.neither_fails, 2);
+  EXPECT_DOUBLE_EQ(r2.p_value, 1.0);
+  const PairedComparison& r4 = pairs[1];
+  EXPECT_EQ(r4.only_a_fails, 3);
+  EXPECT_EQ(r4.only_b_fails, 0);
+  EXPECT_NEAR(r4.p_value, 0.25, 1e-14);  // 2·(1/2)³
+}
+
+TEST(Report, VaryingSettingsCsvAndMarkdown) {
+  const auto v = rows();
+  EXPECT_EQ(varying_settings(v), (std::vector<std::string>{"strategy", "fov_radius"}));
+  const std::string cells = cells_csv_text(summarize_cells(v));
+  EXPECT_EQ(cells.substr(0, cells.find('\n')).find("strategy,horizon,fov_radius,crowd_speed,crowd_size,position_error,"
+                                                   "velocity_error,d0,duration,runs,failures,"),
+            0u);
+  EXPECT_EQ(std::count(cells.begin(), cells.end(), '\n'), 5);
+  EXPECT_NE(cells.find("\nemergency-stop,1.8,4,0.5,16,0,0,0.5,20,4,3,1,2,0.75,"), std::string::npos) << cells;
+  const std::string paired = paired_csv_text(compare_strategies(v));
+  EXPECT_NE(paired.find(",emergency-stop,relaxed-collisions,4,0,3,0,1,0.25\n"), std::string::npos) << paired;
+  Manifest m;
+  m.sweep_source = "s.yaml";
+  m.total_runs = 16;
+  m.complete = true;
+  const std::string md = report_markdown(m, v, {"fig4.png"});
+  for (const char* section : {"# Sweep report", "## Outcomes per cell", "## Fig. 4 analogue",
+                              "## Paired comparisons", "## False alarms and anticipation times",
+                              "## Sensitivity to d0", "## Solver", "![fig4.png](fig4.png)"}) {
+    EXPECT_NE(md.find(section), std::string::npos) << section;
+  }
+  EXPECT_NE(md.find("| emergency-stop | 4 | 4 | 75.0 [30.1, 95.4] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("**Varying:** strategy, R [m]."), std::string::npos);
+}
+
+}  // namespace
+}  // namespace crowdwalk::eval

@@ -1,0 +1,185 @@
+// runs.csv rows: an exact text round trip, the header, refusals naming the column, record
+// consistency, and the alarm summary (first alarm, anticipation time, false alarm).
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/eval/run_row.hpp"
+
+namespace crowdwalk::eval {
+namespace {
+
+RunRow collision_row() {
+  RunRow row;
+  row.run_index = 12;
+  row.spec.strategy = "relaxed-collisions";
+  row.spec.horizon = 1.8;
+  row.spec.fov_radius = std::numeric_limits<double>::infinity();
+  row.spec.position_error = 0.15;
+  row.spec.velocity_error = 0.1;
+  row.spec.crowd_index = 3;
+  row.spec.crowd_seed = 18446744073709551615u;
+  row.spec.run_seed = 42;
+  row.run_id = run_id(row.spec);
+  RunRecord& r = row.record;
+  r.outcome = Outcome::kCollision;
+  r.failure_type = "collision";
+  r.failure_time = 7.3;
+  r.first_alarm_time = 5.5;
+  r.anticipation_time = 0.1 + 0.2;  // 0.30000000000000004: written exactly
+  r.alarm_cycles = 18;
+  r.collision_robot_velocity = -0.04;
+  r.collision_person_velocity = 0.48;
+  r.collided_person = 11;
+  r.collision_distance = 0.4985;
+  r.min_distance = 0.4985;
+  r.end_time = 7.3;
+  r.final_com_x = 3.1;
+  r.final_com_y = -0.25;
+  r.mean_velocity_x = 0.42;
+  r.mean_velocity_y = 0.01;
+  r.max_cop_violation = 1e-9;
+  r.max_leg_excess = 0;
+  r.cycles = 73;
+  r.solves = 60;
+  r.steps = 9;
+  r.solver_not_solved = 1;
+  r.iterations_median = 4.5;
+  r.iterations_max = 17;
+  r.solve_time_median_us = 812.25;
+  r.solve_time_p95_us = 1500;
+  r.solve_time_max_us = 2200.5;
+  r.cycle_time_median_us = 900.5;
+  return row;
+}
+
+TEST(RunRow, HeaderListsEveryColumnOnce) {
+  const auto& c = run_columns();
+  ASSERT_EQ(c.size(), 2u + 12u + 29u);
+  EXPECT_EQ(c[0], "run_index");
+  EXPECT_EQ(c[2], "strategy");
+  EXPECT_EQ(c[13], "duration");
+  EXPECT_EQ(c[14], "outcome");
+  EXPECT_EQ(c.back(), "cycle_time_median_us");
+  // The four timing columns (the only ones that are not reproducible) come last.
+  EXPECT_EQ(c[c.size() - 4], "solve_time_median_us");
+  EXPECT_EQ(runs_csv_header().substr(0, 43), "run_index,run_id,strategy,horizon,fov_radiu");
+}
+
+TEST(RunRow, TextRoundTripIsExact) {
+  const RunRow row = collision_row();
+  const std::string line = format_run_row(row);
+  EXPECT_EQ(line, std::to_string(12) + "," + row.run_id +
+                      ",relaxed-collisions,1.8,inf,0.5,16,0.15,0.1,0.5,3,18446744073709551615,42,20,collision,collision,"
+                      "7.3,5.5,0.30000000000000004,0,18,-0.04,0.48,11,0.4985,0.4985,7.3,3.1,-0.25,0.42,0.01,1e-09,0,73,60,9,1,4.5,"
+                      "17,812.25,1500,2200.5,900.5");
+  EXPECT_EQ(parse_run_row(line, "runs.csv", 2), row);
+  EXPECT_EQ(parse_run_row(line + "\r", "runs.csv", 2), row);
+  // A success: the optional columns are empty.
+  RunRow ok;
+  ok.run_id = run_id(ok.spec);
+  ok.record.cycles = 200;
+  const std::string ok_line = format_run_row(ok);
+  EXPECT_NE(ok_line.find(",success,,,,,0,0,,,,,,0,0,0,0,0,0,0,200,"), std::string::npos) << ok_line;
+  EXPECT_EQ(parse_run_row(ok_line, "runs.csv", 3), ok);
+}
+
+TEST(RunRow, RefusalsNameTheColumn) {
+  const RunRow row = collision_row();
+  const std::string line = format_run_row(row);
+  const auto error_of = [](const std::string& text) {
+    try {
+      (void)parse_run_row(text, "runs.csv", 5);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(error_of("1,2,3"), "runs.csv:5: expected 43 comma-separated fields (the runs.csv columns), got 3");
+  std::string bad_outcome = line;
+  bad_outcome.replace(bad_outcome.find(",collision,collision,"), 10, ",crash");
+  EXPECT_EQ(error_of(bad_outcome), "runs.csv:5: outcome: expected success, collision or fall, got 'crash'");
+  std::string bad_id = line;
+  bad_id.replace(3, 16, "0000000000000000");
+  EXPECT_EQ(error_of(bad_id), "runs.csv:5: run_id: expected " + row.run_id +
+                                  " (the hash of the row's settings), got '0000000000000000'");
+  std::string bad_number = line;
+  bad_number.replace(bad_number.find(",7.3,"), 5, ",7.3x,");
+  EXPECT_EQ(error_of(bad_number), "runs.csv:5: failure_time: expected a number or nothing, got '7.3x'");
+}
+
+TEST(RunRecord, ValidateCatchesContradictions) {
+  RunRecord ok;
+  EXPECT_NO_THROW(ok.validate());
+  const auto error_of = [](const RunRecord& r) {
+    try {
+      r.validate("r");
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  RunRecord a = ok;
+  a.failure_time = 3.0;
+  EXPECT_EQ(error_of(a), "r: failure_time: expected nothing for a success, got 3");
+  RunRecord b = collision_row().record;
+  b.collision_person_velocity.reset();
+  EXPECT_EQ(error_of(b), "r: collision_person_velocity: expected a number for a collision, got nothing");
+  RunRecord c = collision_row().record;
+  c.anticipation_time = 8.0;
+  EXPECT_EQ(error_of(c), "r: anticipation_time: expected a time in [0, failure_time = 7.3] for a failure, got 8");
+  RunRecord d = collision_row().record;
+  d.outcome = Outcome::kFall;
+  EXPECT_EQ(error_of(d), "r: failure_type: expected a reason of [a-z0-9_] other than 'collision' for a fall, got "
+                         "'collision'");
+  RunRecord e = ok;
+  e.alarm_cycles = 2;
+  e.first_alarm_time = 1.0;
+  EXPECT_EQ(error_of(e), "r: false_alarm: expected 1 for a success with alarm_cycles = 2, got 0");
+  RunRecord f = ok;
+  f.solve_time_max_us = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error_of(f), "r: solve_time_max_us: expected a finite number, got nan");
+  RunRecord f2 = ok;
+  f2.collided_person = 3;
+  EXPECT_EQ(error_of(f2), "r: collided_person: expected nothing without a collision, got 3");
+  // same_outcome ignores the solver times only.
+  RunRecord g = collision_row().record;
+  RunRecord h = g;
+  h.solve_time_p95_us += 1.0;
+  h.cycle_time_median_us += 1.0;
+  EXPECT_TRUE(g.same_outcome(h));
+  EXPECT_FALSE(g == h);
+  h.iterations_max += 1;
+  EXPECT_FALSE(g.same_outcome(h));
+}
+
+TEST(Alarms, FirstAlarmAnticipationAndFalseAlarm) {
+  const std::vector<double> t{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
+  // An alarm that came and went, then one still standing at the failure at 0.75 s.
+  const std::vector<std::uint8_t> alarms{0, 1, 1, 0, 0, 1, 1, 1};
+  const AlarmSummary s = summarize_alarms(t, alarms, 0.75);
+  EXPECT_EQ(s.first_alarm_time, 0.1);
+  ASSERT_TRUE(s.anticipation_time);
+  EXPECT_NEAR(*s.anticipation_time, 0.25, 1e-15);
+  EXPECT_EQ(s.alarm_cycles, 5);
+  EXPECT_FALSE(s.false_alarm);
+  // The alarm dropped before the failure: anticipation 0.
+  const std::vector<std::uint8_t> dropped{0, 1, 1, 1, 1, 1, 1, 0};
+  EXPECT_EQ(summarize_alarms(t, dropped, 0.75).anticipation_time, 0.0);
+  // Cycles after the failure do not count.
+  const AlarmSummary early = summarize_alarms(t, alarms, 0.35);
+  EXPECT_EQ(early.alarm_cycles, 2);
+  EXPECT_EQ(early.anticipation_time, 0.0);
+  // No failure: an alarm is a false alarm; the anticipation time does not apply.
+  const AlarmSummary ok = summarize_alarms(t, alarms, std::nullopt);
+  EXPECT_TRUE(ok.false_alarm);
+  EXPECT_FALSE(ok.anticipation_time);
+  const AlarmSummary quiet = summarize_alarms(t, std::vector<std::uint8_t>(8, 0), std::nullopt);
+  EXPECT_FALSE(quiet.false_alarm);
+  EXPECT_FALSE(quiet.first_alarm_time);
+  EXPECT_THROW((void)summarize_alarms(t, std::vector<std::uint8_t>(3, 0), std::nullopt), InvalidInput);
+}
+
+}  // namespace
+}  // namespace crowdwalk::eval
