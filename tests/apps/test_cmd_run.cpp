@@ -2,6 +2,8 @@
 // solved cycle writes the hierarchy and every output (footsteps.csv too); of a standing cycle or
 // a cycle beyond the run, it refuses with exit code 2 and writes nothing at all.
 #include <gtest/gtest.h>
+
+#include "run_program.hpp"
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -14,29 +16,9 @@
 namespace crowdwalk {
 namespace {
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
+using testing::ProgramRun;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-ProgramRun run(const std::string& arguments) {
-  const std::string command = quote(CROWDWALK_EXE) + " " + arguments + " 2>&1";
-  ProgramRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t k = 0;
-  while ((k = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, k);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+ProgramRun run(const std::string& arguments) { return testing::run_program(CROWDWALK_EXE, arguments); }
 
 class CmdRun : public ::testing::Test {
  protected:
@@ -53,8 +35,8 @@ class CmdRun : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string args(const std::string& cycle) const {
-    return "run " + quote((dir_ / "stop.yaml").string()) + " --out " + quote((dir_ / "out").string()) +
-           " --dump-hierarchy " + cycle + " " + quote((dir_ / "h.dat").string());
+    return "run " + testing::shell_quote((dir_ / "stop.yaml").string()) + " --out " + testing::shell_quote((dir_ / "out").string()) +
+           " --dump-hierarchy " + cycle + " " + testing::shell_quote((dir_ / "h.dat").string());
   }
   std::filesystem::path dir_;
 };

@@ -1,6 +1,8 @@
 // Runs `crowdwalk solve` as a user would (the built program, through popen) on files the test
 // writes itself: JSON output, the written file, and exit code 2 with file:line on bad input.
 #include <gtest/gtest.h>
+
+#include "run_program.hpp"
 #include <sys/wait.h>
 
 #include <cmath>
@@ -16,28 +18,11 @@
 namespace crowdwalk {
 namespace {
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout, and stderr too when asked
-};
+using testing::ProgramRun;
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
+// stdout, and stderr too when asked.
 ProgramRun run(const std::string& arguments, bool with_stderr) {
-  const std::string command = quote(CROWDWALK_EXE) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
-  ProgramRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t k = 0;
-  while ((k = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, k);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::run_program(CROWDWALK_EXE, arguments, with_stderr ? "2>&1" : "2>/dev/null");
 }
 
 class CmdSolve : public ::testing::Test {
@@ -75,8 +60,8 @@ class CmdSolve : public ::testing::Test {
 TEST_F(CmdSolve, JsonReportOfAPlantedProblem) {
   const auto path = write_planted(true);
   const auto written = dir_ / "resaved.dat";
-  const ProgramRun r = run("solve " + quote(path.string()) + " --json --repeat 3 --compare-solution --write " +
-                        quote(written.string()),
+  const ProgramRun r = run("solve " + testing::shell_quote(path.string()) + " --json --repeat 3 --compare-solution --write " +
+                        testing::shell_quote(written.string()),
                     false);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   nlohmann::json j;
@@ -115,7 +100,7 @@ TEST_F(CmdSolve, JsonReportOfAPlantedProblem) {
   ASSERT_TRUE(back.solution.has_value());
   EXPECT_NEAR((*back.solution)[0], 0.2, 1e-9);
   // ...and it solves again, now warm from its own working set.
-  const ProgramRun again = run("solve " + quote(written.string()) + " --json --use-guess", false);
+  const ProgramRun again = run("solve " + testing::shell_quote(written.string()) + " --json --use-guess", false);
   ASSERT_EQ(again.exit_code, 0) << again.output;
   const auto j2 = nlohmann::json::parse(again.output);
   EXPECT_EQ(j2["warm_start"], true);
@@ -123,7 +108,7 @@ TEST_F(CmdSolve, JsonReportOfAPlantedProblem) {
 }
 
 TEST_F(CmdSolve, TextReport) {
-  const ProgramRun r = run("solve " + quote(write_planted(true).string()) + " --compare-solution", true);
+  const ProgramRun r = run("solve " + testing::shell_quote(write_planted(true).string()) + " --compare-solution", true);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("status:      solved"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("no worse"), std::string::npos) << r.output;
@@ -133,7 +118,7 @@ TEST_F(CmdSolve, TextReport) {
 TEST_F(CmdSolve, MalformedFileGivesExitCode2AndFileLine) {
   const auto path = dir_ / "bad.dat";
   std::ofstream(path) << "#HierType\n200\n#nVar\n2\n#nObj\n1\n#nCtr\n1\n#ObjType\n200\n#OBJECTIVE 0\n1 2 3\n";
-  const ProgramRun r = run("solve " + quote(path.string()), true);
+  const ProgramRun r = run("solve " + testing::shell_quote(path.string()), true);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(r.output, "crowdwalk: error: " + path.string() +
                           ":12: #OBJECTIVE 0: expected 4 numbers per row (2 coefficients, lower, upper), got 3\n");
@@ -141,15 +126,15 @@ TEST_F(CmdSolve, MalformedFileGivesExitCode2AndFileLine) {
 
 TEST_F(CmdSolve, BadArgumentsGiveExitCode2) {
   const auto planted = write_planted(false);
-  ProgramRun r = run("solve " + quote((dir_ / "absent.dat").string()), true);
+  ProgramRun r = run("solve " + testing::shell_quote((dir_ / "absent.dat").string()), true);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("absent.dat: expected a readable LexLS file"), std::string::npos) << r.output;
-  r = run("solve " + quote(planted.string()) + " --compare-solution", true);
+  r = run("solve " + testing::shell_quote(planted.string()) + " --compare-solution", true);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--compare-solution: expected a #Solution section, got none"), std::string::npos) << r.output;
-  r = run("solve " + quote(planted.string()) + " --use-guess", true);
+  r = run("solve " + testing::shell_quote(planted.string()) + " --use-guess", true);
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  r = run("solve " + quote(planted.string()) + " --repeat 0", true);
+  r = run("solve " + testing::shell_quote(planted.string()) + " --repeat 0", true);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(r.output, "crowdwalk: error: solve: --repeat: expected an integer >= 1, got 0\n");
 }

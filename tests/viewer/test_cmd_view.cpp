@@ -2,6 +2,8 @@
 // is written, a damaged run directory is exit code 2 with the file and line, --figure reports a
 // missing python3 or matplotlib plainly.
 #include <gtest/gtest.h>
+
+#include "run_program.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,30 +17,12 @@
 namespace crowdwalk {
 namespace {
 
+using testing::ProgramRun;
+
 namespace fs = std::filesystem;
 
-struct ProgramRun {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (const char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 ProgramRun run(const std::string& arguments, const std::string& environment = "") {
-  const std::string command = environment + " " + quote(CROWDWALK_EXE) + " " + arguments + " 2>&1";
-  ProgramRun r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  std::size_t k = 0;
-  while ((k = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.output.append(buffer, k);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return testing::run_program(CROWDWALK_EXE, arguments, "2>&1", environment);
 }
 
 class CmdView : public ::testing::Test {
@@ -60,11 +44,11 @@ class CmdView : public ::testing::Test {
 };
 
 TEST_F(CmdView, WritesThePageToDirOrOut) {
-  ProgramRun r = run("view " + quote((dir_ / "run").string()));
+  ProgramRun r = run("view " + testing::shell_quote((dir_ / "run").string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(dir_ / "run" / "view.html"));
   EXPECT_NE(r.output.find("wrote " + (dir_ / "run" / "view.html").string()), std::string::npos) << r.output;
-  r = run("view " + quote((dir_ / "run").string()) + " --out " + quote((dir_ / "page.html").string()));
+  r = run("view " + testing::shell_quote((dir_ / "run").string()) + " --out " + testing::shell_quote((dir_ / "page.html").string()));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(dir_ / "page.html"));
   EXPECT_GT(fs::file_size(dir_ / "page.html"), 10'000U);
@@ -76,26 +60,26 @@ TEST_F(CmdView, DamagedRunDirectoryIsExitCodeTwoNamingFileAndLine) {
     trace << "3,0.15,0,abc,0,0,0,left\n";  // line 32
   }
   const fs::path page = dir_ / "page.html";
-  ProgramRun r = run("view " + quote((dir_ / "run").string()) + " --out " + quote(page.string()));
+  ProgramRun r = run("view " + testing::shell_quote((dir_ / "run").string()) + " --out " + testing::shell_quote(page.string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "crowdwalk: error: " + (dir_ / "run" / "trace.csv").string() +
                           ":32: expected a number in column cop_x, got 'abc'\n");
   EXPECT_FALSE(fs::exists(page));  // no page at all, not an empty one
   fs::remove(dir_ / "run" / "summary.json");
   fs::remove(dir_ / "run" / "trace.csv");
-  r = run("view " + quote((dir_ / "run").string()));
+  r = run("view " + testing::shell_quote((dir_ / "run").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "crowdwalk: error: " + (dir_ / "run" / "trace.csv").string() +
                           ": cannot open (No such file or directory)\n");
-  r = run("view " + quote((dir_ / "nowhere").string()));
+  r = run("view " + testing::shell_quote((dir_ / "nowhere").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "crowdwalk: error: " + (dir_ / "nowhere").string() +
                           ": not a run folder (it does not exist or is not a folder)\n");
 }
 
 TEST_F(CmdView, FigureReportsMissingPythonAndMatplotlib) {
-  const std::string args = "view " + quote((dir_ / "run").string()) + " --figure " + quote((dir_ / "fig").string());
-  ProgramRun r = run(args, "CROWDWALK_PYTHON=" + quote((dir_ / "no-python3").string()));
+  const std::string args = "view " + testing::shell_quote((dir_ / "run").string()) + " --figure " + testing::shell_quote((dir_ / "fig").string());
+  ProgramRun r = run(args, "CROWDWALK_PYTHON=" + testing::shell_quote((dir_ / "no-python3").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("crowdwalk: error: --figure: " + (dir_ / "no-python3").string() + " is missing"),
             std::string::npos)
@@ -105,7 +89,7 @@ TEST_F(CmdView, FigureReportsMissingPythonAndMatplotlib) {
   const fs::path bare = dir_ / "bare-python3";
   std::ofstream(bare) << "#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n";
   fs::permissions(bare, fs::perms::owner_all);
-  r = run(args, "CROWDWALK_PYTHON=" + quote(bare.string()));
+  r = run(args, "CROWDWALK_PYTHON=" + testing::shell_quote(bare.string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.output, "crowdwalk: error: --figure: matplotlib is missing for " + bare.string() +
                           " (apt-get install python3-matplotlib)\n");
@@ -125,7 +109,7 @@ TEST_F(CmdView, RunWritesThePageWithHtml) {
   }
   const fs::path page = dir_ / "run.html";
   const ProgramRun r =
-      run("run " + quote(short_scenario.string()) + " --out " + quote((dir_ / "out").string()) + " --html " + quote(page.string()));
+      run("run " + testing::shell_quote(short_scenario.string()) + " --out " + testing::shell_quote((dir_ / "out").string()) + " --html " + testing::shell_quote(page.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(fs::exists(page));
   std::ifstream in(page);
