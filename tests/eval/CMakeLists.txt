@@ -1,5 +1,6 @@
 crowdwalk_add_test(test_eval
   SOURCES test_sha256.cpp test_statistics.cpp test_sweep_spec.cpp test_grid.cpp test_run_row.cpp test_sweep.cpp test_report.cpp
+          test_shipped_sweeps.cpp
   DEPENDS crowdwalk::eval)
 
 # The commands as a user runs them: the built crowdwalk program (its path is compiled in).
