@@ -9,18 +9,6 @@
 
 namespace crowdwalk::eval {
 
-std::string_view to_string(Outcome outcome) {
-  switch (outcome) {
-    case Outcome::kSuccess:
-      return "success";
-    case Outcome::kCollision:
-      return "collision";
-    case Outcome::kFall:
-      return "fall";
-  }
-  return "unknown";
-}
-
 std::optional<Outcome> outcome_from_string(std::string_view text) {
   for (const Outcome o : {Outcome::kSuccess, Outcome::kCollision, Outcome::kFall}) {
     if (text == to_string(o)) return o;

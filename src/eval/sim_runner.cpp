@@ -55,17 +55,7 @@ sim::Scenario run_scenario(const sim::Scenario& base, const RunSpec& spec) {
 
 RunRecord record_of(const sim::RunSummary& s) {
   RunRecord r;
-  switch (s.outcome) {
-    case sim::Outcome::kSuccess:
-      r.outcome = Outcome::kSuccess;
-      break;
-    case sim::Outcome::kCollision:
-      r.outcome = Outcome::kCollision;
-      break;
-    case sim::Outcome::kFall:
-      r.outcome = Outcome::kFall;
-      break;
-  }
+  r.outcome = s.outcome;
   const bool failed = r.outcome != Outcome::kSuccess;
   r.failure_type = std::string(sim::to_string(s.failure_type));
   if (failed) {

@@ -9,17 +9,14 @@
 #include <string_view>
 
 #include "crowdwalk/core/types.hpp"
+#include "crowdwalk/sim/simulation.hpp"
 
 namespace crowdwalk::eval {
 
-/// How a run ended (formulation §6).
-enum class Outcome : std::uint8_t {
-  kSuccess,    ///< the whole duration without failure
-  kCollision,  ///< a true distance robot–person < d0 (minus the simulation's tolerance)
-  kFall,       ///< an infeasible robot state (CoP outside the support, leg length exceeded)
-};
-/// "success", "collision", "fall".
-[[nodiscard]] std::string_view to_string(Outcome outcome);
+/// How a run ended (formulation §6): the simulation's outcome, written "success", "collision",
+/// "fall" (sim::to_string).
+using sim::Outcome;
+using sim::to_string;
 [[nodiscard]] std::optional<Outcome> outcome_from_string(std::string_view text);
 
 /// One run's results (doc/runs-columns.md describes every field). Optional fields are empty in
