@@ -96,9 +96,7 @@ struct Solver::Workspace {
   Matrix Q, T;                     // (n × n) each
   Index k = 0;                     // number of active hard rows
   std::vector<Index> active_row;   // (n) row of each column of T
-  std::vector<Index> implicit_rows;  // frozen equalities dependent on the active set
   std::vector<std::pair<double, Index>> breakpoints;  // (m) scratch of the line search
-  Index implicit_count = 0;
   Index updates_since_refactor = 0;
 
   // ---- level objective factorization
@@ -110,7 +108,7 @@ struct Solver::Workspace {
   Matrix M;                        // ((m + n) × (n + 1)) scratch of rebuild_r
   Vector house;                    // (n + 1) scratch of householder_r
   std::vector<Index> pivot;        // (n) column order of exact_step's pivoted factorization
-  Vector column_norm;              // (n) scratch of exact_step
+  Vector basic_z;                  // (n) exact_step's basic solution, in pivoted order
   bool d_stale = false;
   Index polish_rounds = 0;         // exact steps taken in this level (see iterate)
   bool exact_next = false;         // the next step is exact_step's, not the regularized one
@@ -153,13 +151,12 @@ struct Solver::Workspace {
     Q.resize(cap_n, cap_n);
     T.resize(cap_n, cap_n);
     active_row.resize(static_cast<std::size_t>(cap_n));
-    implicit_rows.resize(static_cast<std::size_t>(cap_m));
     breakpoints.resize(static_cast<std::size_t>(cap_m));
     gathered.resize(cap_m, cap_n);
     M.resize(cap_m + cap_n, cap_n + 1);
     house.resize(cap_n + 1);
     pivot.resize(static_cast<std::size_t>(cap_n));
-    column_norm.resize(cap_n);
+    basic_z.resize(cap_n);
     R.resize(cap_n, cap_n);
     d.resize(cap_n);
     z.resize(cap_n);
@@ -395,7 +392,6 @@ struct Solver::Workspace {
         if (hard_add(i, false)) continue;
         if (equality) {
           status[static_cast<std::size_t>(i)] = Row::kImplicitEquality;
-          implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
         } else {
           status[static_cast<std::size_t>(i)] = Row::kInactive;
         }
@@ -444,24 +440,31 @@ struct Solver::Workspace {
   // In-place Householder triangularization of M(0:rows, 0:cols+1); R, d from its top.
   void householder_r(Index rows, Index cols) {
     for (Index c = 0; c < cols; ++c) {
-      const Index len = rows - c;
-      auto col = M.col(c).segment(c, len);
-      const double norm = col.norm();
-      if (norm == 0.0) continue;
-      const double alpha = col[0] > 0 ? -norm : norm;
-      col[0] -= alpha;  // col is now the Householder vector v
-      const double vnorm_sq = col.squaredNorm();
-      auto rest = M.block(c, c + 1, len, cols - c);
-      // rest −= v (vᵀ rest) · 2 / ‖v‖²
-      house.head(cols - c).noalias() = rest.transpose() * col;
-      rest.noalias() -= (2.0 / vnorm_sq) * col * house.head(cols - c).transpose();
-      col[0] = alpha;
+      const double norm = M.col(c).segment(c, rows - c).norm();
+      if (norm != 0.0) reflect_column(c, rows, cols, norm);
     }
     for (Index c = 0; c < cols; ++c) {
       R.col(c).head(c + 1) = M.col(c).head(c + 1);
       R.col(c).segment(c + 1, cols - c - 1).setZero();
       d[c] = M(c, cols);
     }
+  }
+
+  // One Householder reflection of M(c:rows, c:cols+1) (the last column is the right-hand side)
+  // that zeroes column c below its diagonal; norm = ‖M(c:rows, c)‖ > 0.
+  void reflect_column(Index c, Index rows, Index cols, double norm) {
+    const Index len = rows - c;
+    auto col = M.col(c).segment(c, len);
+    const double alpha = col[0] > 0 ? -norm : norm;
+    col[0] -= alpha;  // col is now the Householder vector v
+    const double vnorm_sq = col.squaredNorm();
+    if (vnorm_sq > 0.0) {
+      auto rest = M.block(c, c + 1, len, cols - c);
+      // rest −= v (vᵀ rest) · 2 / ‖v‖²
+      house.head(cols - c).noalias() = rest.transpose() * col;
+      rest.noalias() -= (2.0 / vnorm_sq) * col * house.head(cols - c).transpose();
+    }
+    col[0] = alpha;
   }
 
   // max |R_cc| / min |R_cc|: a cheap estimate of the condition of the level's factor. The
@@ -949,24 +952,6 @@ struct Solver::Workspace {
     return hard_add(i, false);
   }
 
-  // Makes every active hard inequality inactive (at its bound). Done when a level starts: the
-  // multipliers that held them were those of the level above, and the ratio test brings back
-  // the ones this level pushes on, each for the price of one Givens sweep (dropping one costs a
-  // refactorization).
-  void release_inequalities() {
-    bool released = false;
-    for (Index c = k - 1; c >= 0; --c) {
-      const Index row = active_row[static_cast<std::size_t>(c)];
-      Row& s = status[static_cast<std::size_t>(row)];
-      if (s == Row::kHardLower || s == Row::kHardUpper) {
-        hard_remove(c);
-        s = Row::kInactive;
-        released = true;
-      }
-    }
-    (void)released;
-  }
-
   void note_step(double length) {
     if (length > 0.0) {
       degenerate_run = 0;
@@ -1001,7 +986,6 @@ struct Solver::Workspace {
           s = Row::kHardEquality;
           if (!hard_add(i, false) && !swap_in_equality(i)) {
             s = Row::kImplicitEquality;
-            implicit_rows[static_cast<std::size_t>(implicit_count++)] = i;
           }
         } else {
           // Satisfied, at its bound: an inequality for the levels below, held where it is.
@@ -1067,23 +1051,13 @@ struct Solver::Workspace {
         M.col(c).head(rows).swap(M.col(best).head(rows));
         std::swap(pivot[static_cast<std::size_t>(c)], pivot[static_cast<std::size_t>(best)]);
       }
-      const Index len = rows - c;
-      auto col = M.col(c).segment(c, len);
-      const double alpha = col[0] > 0 ? -best_norm : best_norm;
-      col[0] -= alpha;
-      const double vnorm_sq = col.squaredNorm();
-      if (vnorm_sq > 0.0) {
-        auto rest = M.block(c, c + 1, len, rr - c);  // the later columns and the residual
-        house.head(rr - c).noalias() = rest.transpose() * col;
-        rest.noalias() -= (2.0 / vnorm_sq) * col * house.head(rr - c).transpose();
-      }
-      col[0] = alpha;
+      reflect_column(c, rows, rr, best_norm);
     }
     // Basic solution on the first `rank` pivoted columns.
-    column_norm.head(rank) = M.col(rr).head(rank);
-    M.topLeftCorner(rank, rank).triangularView<Eigen::Upper>().solveInPlace(column_norm.head(rank));
+    basic_z.head(rank) = M.col(rr).head(rank);
+    M.topLeftCorner(rank, rank).triangularView<Eigen::Upper>().solveInPlace(basic_z.head(rank));
     for (Index c = 0; c < rank; ++c) {
-      z[pivot[static_cast<std::size_t>(c)]] = column_norm[c];
+      z[pivot[static_cast<std::size_t>(c)]] = basic_z[c];
       d[c] = M(c, rr);
     }
   }
@@ -1213,7 +1187,6 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.degenerate_run = 0;
   ws.bland = false;
   ws.k = 0;
-  ws.implicit_count = 0;
   ws.updates_since_refactor = 0;
   ws.r_valid = false;
   ws.skip_least_norm = false;
