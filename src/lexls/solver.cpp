@@ -95,6 +95,8 @@ struct Solver::Workspace {
   // ---- hard set factorization
   Matrix Q, T;                     // (n × n) each
   Index k = 0;                     // number of active hard rows
+  bool q_identity = true;          // Q is exactly the identity (no hard row added yet): products
+                                   // with it are skipped (a cold start's first levels)
   std::vector<Index> active_row;   // (n) row of each column of T
   std::vector<std::pair<double, Index>> breakpoints;  // (m) scratch of the line search
   Index updates_since_refactor = 0;
@@ -112,11 +114,17 @@ struct Solver::Workspace {
   bool d_stale = false;
   Index polish_rounds = 0;         // exact steps taken in this level (see iterate)
   bool exact_next = false;         // the next step is exact_step's, not the regularized one
+  bool refine_next = false;        // the next step is a proximal refinement (see iterate)
   bool exact_landed = false;       // the last exact step went all the way: x is the optimum
+  bool exact_full_rank = false;    // the last exact step's factor had full rank (see exact_step)
+  bool level_unique = false;       // the level just solved has a unique optimum (see optimum_unique)
   static constexpr Index kPolishRounds = 3;
   static constexpr double kFreezeEqualityFactor = 1e4;  // see freeze_level
   static constexpr double kDualScaleFloor = 1e-9;       // see iterate
   static constexpr double kDeadFactor = 2.0;            // see solve_step
+  static constexpr double kStrictFactor = 1e4;          // see optimum_unique
+  static constexpr double kUniqueMargin = 1e3;          // see optimum_unique
+  static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
@@ -189,7 +197,9 @@ struct Solver::Workspace {
   // w = Qᵀ a_i (n).
   void project_row(Index i) {
     const Index s = simple_var[static_cast<std::size_t>(i)];
-    if (s >= 0) {
+    if (q_identity) {
+      w.head(n) = h->A.row(i).transpose();
+    } else if (s >= 0) {
       w.head(n) = simple_coef[i] * Q.topLeftCorner(n, n).row(s).transpose();
     } else {
       w.head(n).noalias() = Q.topLeftCorner(n, n).transpose() * h->A.row(i).transpose();
@@ -210,6 +220,7 @@ struct Solver::Workspace {
     if (rr == 0) return false;
     const double free_norm = w.segment(k, rr).norm();
     if (!(free_norm > settings->rank_tolerance * std::max(row_norm[i], 1e-300))) return false;
+    q_identity = false;
     // Rotate the free part of w into its first entry (column k of Q), bottom up.
     for (Index c = n - 1; c > k; --c) {
       if (w[c] == 0.0) continue;
@@ -371,7 +382,11 @@ struct Solver::Workspace {
         g.head(n) += res * h->A.row(i).transpose();
       }
     }
-    d.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * g.head(n);
+    if (q_identity) {
+      d.head(rr) = g.head(n);
+    } else {
+      d.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * g.head(n);
+    }
     R.topLeftCorner(rr, rr).transpose().triangularView<Eigen::Lower>().solveInPlace(d.head(rr));
     d_stale = false;
   }
@@ -380,6 +395,7 @@ struct Solver::Workspace {
   void refactor_hard() {
     const Index count = k;
     Q.topLeftCorner(n, n).setIdentity();
+    q_identity = true;
     k = 0;
     // Re-add equalities first, then inequalities: an equality found dependent then depends on
     // equalities alone (redundant for good); a dependent inequality becomes inactive.
@@ -431,7 +447,11 @@ struct Solver::Workspace {
       M(row, rr) = objective_bound(i) - y[i];
       ++row;
     }
-    M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+    if (q_identity) {
+      M.topLeftCorner(rows, rr) = gathered.topRows(rows).leftCols(n);
+    } else {
+      M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+    }
     M.block(rows, 0, rr, rr + 1).setZero();
     M.block(rows, 0, rr, rr).diagonal().setConstant(eps);
     householder_r(rows + rr, rr);
@@ -491,16 +511,57 @@ struct Solver::Workspace {
     return true;
   }
 
-  // True when the level's optimum x is unique: its factor has full rank on the free space and
-  // no inequality is active (a degenerate one, with a zero multiplier, would leave an edge of
-  // optimal points once dropped).
-  [[nodiscard]] bool optimum_is_unique() const {
-    if (!objective_has_full_rank()) return false;
-    for (Index c = 0; c < k; ++c) {
-      const Row s = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
-      if (s == Row::kHardLower || s == Row::kHardUpper) return false;
+  // True when the level's optimum x is unique, so that the levels below cannot move it (they
+  // are then only evaluated, and the least-norm stage has nothing to choose). Called at the
+  // level's optimum with `strict` from its last multiplier test: every inequality multiplier
+  // clearly of the right sign (> kStrictFactor × the dual tolerance), in W (|v_i|, a W row at
+  // v = 0 holds x on one side only) and in the hard set (a zero multiplier leaves an edge of
+  // optimal points once dropped); and the level's factor of full rank on the free space of the
+  // active rows, from R or, after an exact step that went all the way on the
+  // same active set, from that step's pivoted factor (its smallest singular value estimated,
+  // not read off the diagonal). Argument in doc/solver.md ("Uniqueness").
+  [[nodiscard]] bool optimum_unique(bool strict) {
+    if (!strict) return false;
+    const Index rr = r();
+    if (rr == 0) return true;
+    // The smallest singular value of A_W Z, clearly above what the solver's rank decisions
+    // treat as rounding (rank_tolerance × ‖A_W‖_F, as in exact_step and hard_add) and above
+    // the step regularization ε (R's own floor).
+    double norm_sq = 0.0;
+    for (Index i = level_begin_; i < level_end_; ++i) {
+      if (is_objective(status[static_cast<std::size_t>(i)])) norm_sq += row_norm[i] * row_norm[i];
     }
-    return true;
+    const double floor = kUniqueMargin * std::max(settings->rank_tolerance * std::sqrt(norm_sq), eps);
+    if (r_valid) return min_singular_value_estimate(R, rr) > floor;
+    if (exact_landed && exact_full_rank) return min_singular_value_estimate(M, rr) > floor;
+    return false;
+  }
+
+  // True when one proximal refinement step makes the regularized optimum exact (see iterate).
+  [[nodiscard]] bool refinement_converges() {
+    const Index rr = r();
+    if (!factor_well_conditioned()) return false;
+    return min_singular_value_estimate(R, rr) > kRefineFactor * eps;
+  }
+
+  // An estimate (from above, converging down) of the smallest singular value of the upper
+  // triangle U = F(0:size, 0:size): three steps of inverse iteration on UᵀU from a fixed
+  // start vector with every component nonzero. An isolated small singular value, the case
+  // that matters, dominates after the first step. Scratch: g (free at a level's end).
+  [[nodiscard]] double min_singular_value_estimate(const Matrix& f, Index size) {
+    const auto u = f.topLeftCorner(size, size).triangularView<Eigen::Upper>();
+    auto v = g.head(size);
+    for (Index c = 0; c < size; ++c) v[c] = (c % 2 == 0 ? 1.0 : -1.0) * (1.0 + 0.6180339887 * static_cast<double>((c * 7) % 11));
+    v /= v.norm();
+    double growth = 0.0;
+    for (int step = 0; step < 3; ++step) {
+      u.transpose().solveInPlace(v);
+      u.solveInPlace(v);
+      growth = v.norm();  // ‖(UᵀU)⁻¹ v‖ with ‖v‖ = 1: at most 1 / σ_min²
+      if (!(growth > 0.0) || !std::isfinite(growth)) return 0.0;
+      v /= growth;
+    }
+    return 1.0 / std::sqrt(growth);
   }
 
   // Adds objective row i of the current level to R, d (Givens), row = [a_i Z | bound − y_i].
@@ -527,7 +588,10 @@ struct Solver::Workspace {
     r_valid = false;
     polish_rounds = 0;
     exact_next = false;
+    refine_next = false;
     exact_landed = false;
+    exact_full_rank = false;
+    level_unique = false;
     level_begin_ = begin;
     level_end_ = end;
     // The active inequalities of the level above stay; those this level does not want leave
@@ -579,7 +643,7 @@ struct Solver::Workspace {
       if (updates_since_refactor >= settings->refactorization_period) refactor_hard();
       const Index rr = r();
       double dx_norm = 0.0;
-      const bool exact = exact_next && rr > 0;
+      const bool exact = (exact_next || refine_next) && rr > 0;
       if (rr > 0) {
         if (least_norm) {
           z.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * x.head(n);
@@ -592,23 +656,32 @@ struct Solver::Workspace {
           if (d_stale) recompute_d();
           solve_step();
         }
-        dx.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
+        if (q_identity) {
+          dx.head(n) = z.head(n);
+        } else {
+          dx.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
+        }
         dx_norm = dx.head(n).norm();
         if (!std::isfinite(dx_norm)) return Status::kNumericalFailure;
       }
       exact_next = false;
+      refine_next = false;
       if (exact && dx_norm == 0.0) exact_landed = true;
       if (dx_norm > 0.0) {
         // Ratio test over the inactive rows of [0, checked_end).
         dy.head(checked_end).noalias() = h->A.topRows(checked_end) * dx.head(n);
-        if (!least_norm && !bland && line_search(begin, end, rr, dx_norm)) {
-          exact_landed = false;
-          continue;
-        }
+        // The hard rows first (the line search needs their bound), then the rest: the same
+        // answer as one pass over [0, checked_end), ties going to the smallest index.
+        const Index hard_end = std::min(begin, checked_end);
         double alpha = 1.0;
         Index blocking = -1;
         bool at_upper = false;
-        ratio_test(checked_end, dx_norm, &alpha, &blocking, &at_upper);
+        ratio_test(0, hard_end, dx_norm, &alpha, &blocking, &at_upper);
+        if (!least_norm && !bland && line_search(begin, end, rr, dx_norm, alpha, blocking, at_upper)) {
+          exact_landed = false;
+          continue;
+        }
+        ratio_test(hard_end, checked_end, dx_norm, &alpha, &blocking, &at_upper);
         x.head(n) += alpha * dx.head(n);
         y.head(checked_end) += alpha * dy.head(checked_end);
         if (!least_norm) d.head(rr) *= (1.0 - alpha);
@@ -646,9 +719,15 @@ struct Solver::Workspace {
           dual_scale = std::max(dual_scale, v * row_norm[i]);
           satisfied = satisfied && v <= feas_tol(i);
         }
-        if (satisfied) return Status::kSolved;
+        if (satisfied) {
+          level_unique = false;  // the level holds x nowhere: its optimal set is the feasible set
+          return Status::kSolved;
+        }
       }
       const double dual_tol = settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
+      // Strict complementarity (every multiplier of an inequality, in W or hard, clearly of the
+      // right sign), one of the conditions of optimum_unique.
+      bool strict = true;
       if (least_norm) {
         g.head(n) = x.head(n);
       } else {
@@ -661,6 +740,7 @@ struct Solver::Workspace {
             ++objective_drops;
             if (first_objective_drop < 0) first_objective_drop = i;
           }
+          if (s != Row::kObjEquality && !(signed_multiplier * row_norm[i] > kStrictFactor * dual_tol)) strict = false;
           const Index sv = simple_var[static_cast<std::size_t>(i)];
           if (sv >= 0) {
             g[sv] += v * simple_coef[i];
@@ -708,6 +788,7 @@ struct Solver::Workspace {
           if (s == Row::kHardUpper) scaled = mu[c] * row_norm[row];
           else if (s == Row::kHardLower) scaled = -mu[c] * row_norm[row];
           else continue;
+          if (!(scaled > kStrictFactor * dual_tol)) strict = false;
           if (scaled >= -dual_tol) continue;
           if (bland ? (drop < 0 || row < drop) : scaled < worst) {
             worst = scaled;
@@ -722,12 +803,28 @@ struct Solver::Workspace {
         // (exact_step: pivoted, unregularized, rank by tolerance) from here; if it goes all
         // the way, x is the exact optimum of the active set; if a row blocks, the iterations
         // go on and the next optimum is polished again (at most kPolishRounds times a level).
-        if (least_norm || rr == 0 || exact_landed || polish_rounds >= kPolishRounds) return Status::kSolved;
+        if (least_norm || rr == 0 || exact_landed || polish_rounds >= kPolishRounds) {
+          level_unique = !least_norm && optimum_unique(strict);
+          return Status::kSolved;
+        }
         // A factor whose every direction is seen far above ε (|R_cc| > 1e6 ε) biases the step by
         // less than 1e-12 of its length: the regularized optimum is the exact one already.
-        if (polish_rounds == 0 && !d_stale && objective_has_full_rank()) return Status::kSolved;
+        if (polish_rounds == 0 && !d_stale && objective_has_full_rank()) {
+          level_unique = optimum_unique(strict);
+          return Status::kSolved;
+        }
         ++polish_rounds;
-        exact_next = true;
+        // A factor of clearly full rank (σ_min(R) > kRefineFactor ε, and conditioned well
+        // enough for the semi-normal d): the regularized optimum x_ε is off the exact one by
+        // (ε/σ)² relative at most. One regularized step from x_ε with d recomputed from the
+        // true residual (a proximal-point iteration) takes that to (ε/σ)⁴, below rounding,
+        // for the price of recompute_d, instead of exact_step's refactorization.
+        if (r_valid && !d_stale && refinement_converges()) {
+          refine_next = true;
+          d_stale = true;
+        } else {
+          exact_next = true;
+        }
         continue;
       }
       ++info.iterations;
@@ -790,7 +887,7 @@ struct Solver::Workspace {
     bool at_upper = false;
     if (std::isfinite(dx_norm) && dx_norm > 0.0) {
       dy.head(end).noalias() = h->A.topRows(end) * dx.head(n);
-      ratio_test(end, dx_norm, &alpha, &blocking, &at_upper);
+      ratio_test(0, end, dx_norm, &alpha, &blocking, &at_upper);
       x.head(n) += alpha * dx.head(n);
       y.head(end) += alpha * dy.head(end);
     } else if (!std::isfinite(dx_norm)) {
@@ -820,11 +917,9 @@ struct Solver::Workspace {
   // function (or to the first row of a level above that blocks), and every row it crossed joins
   // W at once. Returns false, having changed nothing, when no row of this level would block
   // before the full step or the hard rows; the plain ratio test then takes over.
-  bool line_search(Index begin, Index end, Index rr, double dx_norm) {
-    double alpha_hard = 1.0;
-    Index blocking_hard = -1;
-    bool hard_upper = false;
-    ratio_test(begin, dx_norm, &alpha_hard, &blocking_hard, &hard_upper);
+  // alpha_hard, blocking_hard, hard_upper: the ratio test's answer over the hard rows [0, begin).
+  bool line_search(Index begin, Index end, Index rr, double dx_norm, double alpha_hard, Index blocking_hard,
+                   bool hard_upper) {
     Index count = 0;
     for (Index i = begin; i < end; ++i) {
       if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
@@ -875,11 +970,11 @@ struct Solver::Workspace {
     return true;
   }
 
-  // The ratio test over the inactive rows of [0, checked_end) along dx (dy = A dx): the largest
+  // The ratio test over the inactive rows of [from, to) along dx (dy = A dx): the largest
   // α ≤ *alpha keeping them within their bounds, and the first row to block (smallest index on
   // ties, which is also Bland's rule).
-  void ratio_test(Index checked_end, double dx_norm, double* alpha, Index* blocking, bool* at_upper) const {
-    for (Index i = 0; i < checked_end; ++i) {
+  void ratio_test(Index from, Index to, double dx_norm, double* alpha, Index* blocking, bool* at_upper) const {
+    for (Index i = from; i < to; ++i) {
       if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
       const double rate = dy[i];
       const double threshold = 10.0 * settings->rank_tolerance * row_norm[i] * dx_norm;
@@ -1019,10 +1114,15 @@ struct Solver::Workspace {
     }
     r_valid = false;
     d_stale = false;
+    exact_full_rank = false;
     z.head(rr).setZero();
     d.head(rr).setZero();
     if (rows == 0 || rr == 0) return;
-    M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+    if (q_identity) {
+      M.topLeftCorner(rows, rr) = gathered.topRows(rows).leftCols(n);
+    } else {
+      M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+    }
     ++info.refactorizations;
     // The scale is ‖A_W‖_F (computed from the rows, not from A_W Z, which may be all rounding):
     // it bounds every column norm of A_W Z.
@@ -1053,6 +1153,8 @@ struct Solver::Workspace {
       }
       reflect_column(c, rows, rr, best_norm);
     }
+    // For optimum_unique: M's top-left rank × rank triangle is the factor of A_W Z (pivoted).
+    exact_full_rank = rank == rr;
     // Basic solution on the first `rank` pivoted columns.
     basic_z.head(rank) = M.col(rr).head(rank);
     M.topLeftCorner(rank, rank).triangularView<Eigen::Upper>().solveInPlace(basic_z.head(rank));
@@ -1191,26 +1293,22 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.r_valid = false;
   ws.skip_least_norm = false;
   ws.Q.topLeftCorner(n, n).setIdentity();
+  ws.q_identity = true;
 
   // Per-row data: norms, single-variable rows, effective bounds.
+  // (Whole-row expressions, vectorized: this pass touches all of A.)
   for (Index i = 0; i < m; ++i) {
-    Index nonzeros = 0, var = -1;
-    double sq = 0.0;
-    for (Index c = 0; c < n; ++c) {
-      const double a = hierarchy.A(i, c);
-      if (a != 0.0) {
-        ++nonzeros;
-        var = c;
-        sq += a * a;
-      }
-    }
-    ws.row_norm[i] = std::sqrt(sq);
-    ws.simple_var[static_cast<std::size_t>(i)] = nonzeros == 1 ? var : -1;
-    ws.simple_coef[i] = nonzeros == 1 ? hierarchy.A(i, var) : 0.0;
-    ws.lo[i] = hierarchy.lower[i];
-    ws.up[i] = hierarchy.upper[i];
+    const auto row = hierarchy.A.row(i);
+    const Index nonzeros = (row.array() != 0.0).count();
+    ws.row_norm[i] = row.norm();
+    Index var = -1;
+    if (nonzeros == 1) (row.array() != 0.0).cast<int>().maxCoeff(&var);
+    ws.simple_var[static_cast<std::size_t>(i)] = var;
+    ws.simple_coef[i] = var >= 0 ? hierarchy.A(i, var) : 0.0;
     ws.status[static_cast<std::size_t>(i)] = Row::kPending;
   }
+  ws.lo.head(m) = hierarchy.lower;
+  ws.up.head(m) = hierarchy.upper;
 
   if (x0 != nullptr) {
     ws.x.head(n) = *x0;
@@ -1231,14 +1329,15 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     }
     ++ws.info.levels_with_freedom;
     status = ws.solve_level(begin, end, guess);
-    // The last level needs freezing only for the least-norm stage, and only when its own
-    // optimum left some freedom.
-    const bool last = level + 1 == levels;
-    if (!last || (settings_.least_norm && !ws.optimum_is_unique())) {
-      ws.freeze_level(begin, end);
-    } else {
+    // A level whose optimum is unique fixes x: the levels below are only evaluated, and there
+    // is nothing for the least-norm stage to choose. The last level needs freezing only for
+    // the least-norm stage.
+    if (ws.level_unique || (level + 1 == levels && !settings_.least_norm)) {
       ws.skip_least_norm = true;
+      ++level;
+      break;
     }
+    ws.freeze_level(begin, end);
   }
   for (; level < levels; ++level) {
     for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {
