@@ -5,6 +5,7 @@ project(crowdwalk VERSION 0.1.0 LANGUAGES CXX
 option(CROWDWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CROWDWALK_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CROWDWALK_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(CROWDWALK_NATIVE "Compile for this machine's CPU (-march=native): faster, not portable" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +13,18 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# -march=native for every target of the project at once: Eigen objects cross translation units,
+# and mixing vector widths between them breaks Eigen's alignment assumptions. Off by default so
+# that a build runs on any x86-64; doc/benchmarks.md gives the solver's times both ways.
+if(CROWDWALK_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native CROWDWALK_HAS_MARCH_NATIVE)
+  if(NOT CROWDWALK_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "CROWDWALK_NATIVE=ON but ${CMAKE_CXX_COMPILER} does not accept -march=native")
+  endif()
+  add_compile_options(-march=native)
 endif()
 
 include(GNUInstallDirs)
