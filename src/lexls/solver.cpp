@@ -125,6 +125,7 @@ struct Solver::Workspace {
   static constexpr double kStrictFactor = 1e4;          // see optimum_unique
   static constexpr double kUniqueMargin = 1e3;          // see optimum_unique
   static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
+  static constexpr Index kGuidedRounds = 8;             // see guided_step
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
@@ -835,12 +836,19 @@ struct Solver::Workspace {
     }
   }
 
-  // Warm start: one step toward the optimum of the level on the guessed working set. Rows of
-  // the levels above that the guess marks active join the hard set at their bounds (although x
-  // is not on them yet); the step goes to the least-squares point of that active set, as far
-  // as the rows outside it allow. When it arrives, the guessed rows are active for real; when a
-  // row blocks, they leave again and the ordinary iterations go on from the point reached
-  // (still feasible: it lies between x and points on the guessed bounds).
+  // Warm start: steps toward the optimum of the level on the guessed working set. Rows of the
+  // levels above that the guess marks active join the hard set at their bounds although x is
+  // not on them yet ("pinned": held where they are, aimed at their bounds); each round steps
+  // to the least-squares point of the active set with the pinned rows on their bounds
+  // (range-space part from Tᵀ u = their residuals, null-space part the level's step), as far
+  // as the rows outside the active set allow. When it arrives, the pinned rows are active for
+  // real and the level goes on from there. When a row blocks, x stops where it is (feasible:
+  // between x and points on the guessed bounds), the blocking row joins the active set, and
+  // the next round aims again, the pinned rows staying where the last step left them: a guess
+  // right but for a few rows costs a few rounds, where dropping the guess at the first block
+  // cost one iteration per active row. R is rebuilt once, on the free space the guess leaves,
+  // and updated after that. After kGuidedRounds rounds the rows still pinned are released and
+  // the ordinary iterations go on.
   void guided_step(Index begin, Index end, std::span<const RowState> guess) {
     const Index k0 = k;
     for (Index i = 0; i < begin; ++i) {
@@ -852,63 +860,80 @@ struct Solver::Workspace {
       if (!std::isfinite(bound)) continue;
       if (hard_add(i, false)) status[static_cast<std::size_t>(i)] = upper ? Row::kHardUpper : Row::kHardLower;
     }
-    if (k == k0) return;
-    // Range-space part: Tᵀ u = residuals of the new rows (zero for the rows active before).
-    for (Index c = 0; c < k; ++c) {
-      double res = 0.0;
-      if (c >= k0) {
-        const Index row = active_row[static_cast<std::size_t>(c)];
-        res = (status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row]) - y[row];
-      }
-      mu[c] = res;
-    }
-    T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
-    g.head(n).noalias() = Q.leftCols(k).topRows(n) * mu.head(k);  // Δx_Y
-    // Objective rows seen from x + Δx_Y.
-    for (Index i = begin; i < end; ++i) {
-      if (is_objective(status[static_cast<std::size_t>(i)])) {
-        dy[i] = row_dot(i, g);
-        y[i] += dy[i];
-      }
-    }
-    const Index rr = r();
-    if (rr > 0) {
-      rebuild_r(begin, end);
-      solve_step();
-    }
-    for (Index i = begin; i < end; ++i) {
-      if (is_objective(status[static_cast<std::size_t>(i)])) y[i] -= dy[i];
-    }
-    dx.head(n) = g.head(n);
-    if (rr > 0) dx.head(n).noalias() += Q.block(0, k, n, rr) * z.head(rr);
-    const double dx_norm = dx.head(n).norm();
-    double alpha = 1.0;
-    Index blocking = -1;
-    bool at_upper = false;
-    if (std::isfinite(dx_norm) && dx_norm > 0.0) {
-      dy.head(end).noalias() = h->A.topRows(end) * dx.head(n);
-      ratio_test(0, end, dx_norm, &alpha, &blocking, &at_upper);
-      x.head(n) += alpha * dx.head(n);
-      y.head(end) += alpha * dy.head(end);
-    } else if (!std::isfinite(dx_norm)) {
-      alpha = 0.0;
-    }
-    ++info.iterations;
-    if (blocking < 0 && alpha == 1.0) {
-      for (Index c = k0; c < k; ++c) {
-        const Index row = active_row[static_cast<std::size_t>(c)];
-        y[row] = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row];
-      }
-      // At the least-squares point of the active set: the residual seen from here is zero.
-      if (rr > 0) d.head(rr).setZero();
-      return;
-    }
+    const Index pinned_end = k;  // the pinned rows are T's columns [k0, pinned_end)
+    if (pinned_end == k0) return;
     r_valid = false;
-    for (Index c = k - 1; c >= k0; --c) {
-      status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])] = Row::kInactive;
-      hard_remove(c);
+    for (Index round = 0;; ++round) {
+      // Range-space part: Tᵀ u = residuals of the pinned rows (zero for the other active rows).
+      for (Index c = 0; c < k; ++c) {
+        double res = 0.0;
+        if (c >= k0 && c < pinned_end) {
+          const Index row = active_row[static_cast<std::size_t>(c)];
+          res = (status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row]) - y[row];
+        }
+        mu[c] = res;
+      }
+      T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
+      dx.head(n).noalias() = Q.leftCols(k).topRows(n) * mu.head(k);  // Δx_Y
+      const Index rr = r();
+      if (rr > 0) {
+        // The level's least-squares step in the free space, seen from x + Δx_Y.
+        for (Index i = begin; i < end; ++i) {
+          if (is_objective(status[static_cast<std::size_t>(i)])) {
+            dy[i] = row_dot(i, dx);
+            y[i] += dy[i];
+          }
+        }
+        if (r_valid && !factor_well_conditioned()) r_valid = false;
+        if (r_valid) {
+          recompute_d();
+        } else {
+          rebuild_r(begin, end);
+        }
+        solve_step();
+        for (Index i = begin; i < end; ++i) {
+          if (is_objective(status[static_cast<std::size_t>(i)])) y[i] -= dy[i];
+        }
+        dx.head(n).noalias() += Q.block(0, k, n, rr) * z.head(rr);
+      }
+      const double dx_norm = dx.head(n).norm();
+      double alpha = 1.0;
+      Index blocking = -1;
+      bool at_upper = false;
+      const bool finite = std::isfinite(dx_norm);
+      if (finite && dx_norm > 0.0) {
+        dy.head(end).noalias() = h->A.topRows(end) * dx.head(n);
+        ratio_test(0, end, dx_norm, &alpha, &blocking, &at_upper);
+        x.head(n) += alpha * dx.head(n);
+        y.head(end) += alpha * dy.head(end);
+      } else if (!finite) {
+        alpha = 0.0;
+      }
+      ++info.iterations;
+      note_step(finite ? alpha * dx_norm : 0.0);
+      if (blocking < 0 && alpha == 1.0) {
+        for (Index c = k0; c < pinned_end; ++c) {
+          const Index row = active_row[static_cast<std::size_t>(c)];
+          y[row] = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row];
+        }
+        // At the least-squares point of the active set: the residual seen from here is zero.
+        if (rr > 0) d.head(rr).setZero();
+        d_stale = false;
+        return;
+      }
+      d_stale = true;
+      if (blocking >= 0) take_blocking(begin, end, blocking, at_upper, /*update_r=*/true);
+      if (blocking < 0 || round + 1 >= kGuidedRounds) {
+        // Give up: release the rows still pinned (off their bounds, they are not active). R is
+        // rebuilt once by the iterations rather than updated for every release.
+        r_valid = false;
+        for (Index c = pinned_end - 1; c >= k0; --c) {
+          status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])] = Row::kInactive;
+          hard_remove(c);
+        }
+        return;
+      }
     }
-    if (blocking >= 0) take_blocking(begin, end, blocking, at_upper, /*update_r=*/false);
   }
 
   // A step that passes through the bounds of this level's rows: along dx (dy = A dx), the
