@@ -37,8 +37,19 @@ std::string_view to_string(FailureType type) {
       return "infeasible_cop";
     case FailureType::kInfeasibleLeg:
       return "infeasible_leg";
+    case FailureType::kInfeasibleCopAndLeg:
+      return "infeasible_cop_and_leg";
   }
   return "unknown";
+}
+
+FailureType fall_type(double cop_violation, double leg_excess, double tolerance) {
+  const bool cop = cop_violation > tolerance;
+  const bool leg = leg_excess > tolerance;
+  if (cop && leg) return FailureType::kInfeasibleCopAndLeg;
+  if (cop) return FailureType::kInfeasibleCop;
+  if (leg) return FailureType::kInfeasibleLeg;
+  return FailureType::kNone;
 }
 
 double anticipation_time(const std::vector<CycleRecord>& records, double failure_time) {
@@ -231,9 +242,10 @@ RunResult Simulation::run(const CycleObserver& observer) {
       extra.collision_distance = r.min_distance;
       return true;
     }
-    if (check.cop_violation > tolerance || check.leg_excess > tolerance) {
+    const FailureType fall = fall_type(check.cop_violation, check.leg_excess, tolerance);
+    if (fall != FailureType::kNone) {
       outcome = Outcome::kFall;
-      failure = check.cop_violation > tolerance ? FailureType::kInfeasibleCop : FailureType::kInfeasibleLeg;
+      failure = fall;
       return true;
     }
     return false;

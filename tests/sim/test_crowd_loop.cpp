@@ -185,7 +185,8 @@ TEST(CrowdLoop, RelaxedCollisionsFallsOnlyAfterGivingUpALevel) {
     if (run.summary.outcome != Outcome::kFall) continue;
     ++falls;
     EXPECT_TRUE(run.summary.failure_type == FailureType::kInfeasibleCop ||
-                run.summary.failure_type == FailureType::kInfeasibleLeg);
+                run.summary.failure_type == FailureType::kInfeasibleLeg ||
+                run.summary.failure_type == FailureType::kInfeasibleCopAndLeg);
     bool gave_up = false;
     for (std::size_t k = 0; k + 1 < run.records.size(); ++k) {
       const auto& levels = run.records[k].level_satisfied;

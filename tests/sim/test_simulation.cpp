@@ -89,6 +89,18 @@ void expect_feasible_walk(const RunResult& run, const Scenario& s) {
   }
 }
 
+// Both reasons are reported when both happen in the failing sample (the CoP used to win only
+// because it was tested first, which hid hundreds of leg-length falls: doc/results.md).
+TEST(Simulation, FallTypeNamesEveryReasonBeyondTheTolerance) {
+  const double tol = 1e-3;
+  EXPECT_EQ(fall_type(0.0, 0.0, tol), FailureType::kNone);
+  EXPECT_EQ(fall_type(tol, tol, tol), FailureType::kNone);  // at the tolerance: not a fall
+  EXPECT_EQ(fall_type(2e-3, 0.0, tol), FailureType::kInfeasibleCop);
+  EXPECT_EQ(fall_type(0.0, 0.04, tol), FailureType::kInfeasibleLeg);
+  EXPECT_EQ(fall_type(1.3e-3, 0.046, tol), FailureType::kInfeasibleCopAndLeg);
+  EXPECT_EQ(to_string(FailureType::kInfeasibleCopAndLeg), "infeasible_cop_and_leg");
+}
+
 TEST(Simulation, WalksForwardAtTheReference) {
   const Scenario s = scenario_with({});  // constant (0.5, 0)
   Simulation sim(s);

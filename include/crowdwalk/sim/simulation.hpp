@@ -29,9 +29,14 @@ enum class Outcome : std::uint8_t {
 [[nodiscard]] std::string_view to_string(Outcome outcome);
 [[nodiscard]] inline bool is_failure(Outcome outcome) { return outcome != Outcome::kSuccess; }
 
-/// What failed: "" (success), "collision", "infeasible_cop", "infeasible_leg".
-enum class FailureType : std::uint8_t { kNone, kCollision, kInfeasibleCop, kInfeasibleLeg };
+/// What failed: "" (success), "collision", or a fall: "infeasible_cop" (the applied CoP left the
+/// support polygon), "infeasible_leg" (leg length exceeded), "infeasible_cop_and_leg" (both in
+/// the failing sample: neither is singled out, since they are tested on the same state).
+enum class FailureType : std::uint8_t { kNone, kCollision, kInfeasibleCop, kInfeasibleLeg, kInfeasibleCopAndLeg };
 [[nodiscard]] std::string_view to_string(FailureType type);
+/// The fall a plant check shows (formulation §6): kNone when both the CoP's distance outside
+/// the support polygon and the leg-length excess are within `tolerance`.
+[[nodiscard]] FailureType fall_type(double cop_violation, double leg_excess, double tolerance);
 
 /// One control cycle: the state at t = k·T (before this cycle's jerk is applied) and the solve.
 struct CycleRecord {
