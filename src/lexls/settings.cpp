@@ -24,6 +24,8 @@ void Settings::validate() const {
                                                   std::to_string(degenerate_steps_before_bland));
   require(refactorization_period >= 1, "lexls::Settings::refactorization_period: expected >= 1, got " +
                                            std::to_string(refactorization_period));
+  require(warm_start_rounds >= 1, "lexls::Settings::warm_start_rounds: expected >= 1, got " +
+                                      std::to_string(warm_start_rounds));
 }
 
 }  // namespace crowdwalk::lexls

@@ -125,7 +125,6 @@ struct Solver::Workspace {
   static constexpr double kStrictFactor = 1e4;          // see optimum_unique
   static constexpr double kUniqueMargin = 1e3;          // see optimum_unique
   static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
-  static constexpr Index kGuidedRounds = 8;             // see guided_step
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
@@ -847,8 +846,8 @@ struct Solver::Workspace {
   // the next round aims again, the pinned rows staying where the last step left them: a guess
   // right but for a few rows costs a few rounds, where dropping the guess at the first block
   // cost one iteration per active row. R is rebuilt once, on the free space the guess leaves,
-  // and updated after that. After kGuidedRounds rounds the rows still pinned are released and
-  // the ordinary iterations go on.
+  // and updated after that. After min(p / 2, Settings::warm_start_rounds) rounds (p pinned rows,
+  // at least one round) the rows still pinned are released and the ordinary iterations go on.
   void guided_step(Index begin, Index end, std::span<const RowState> guess) {
     const Index k0 = k;
     for (Index i = 0; i < begin; ++i) {
@@ -862,6 +861,10 @@ struct Solver::Workspace {
     }
     const Index pinned_end = k;  // the pinned rows are T's columns [k0, pinned_end)
     if (pinned_end == k0) return;
+    // A round costs about an iteration and saves at most one per pinned row: a guess of p rows
+    // gets p / 2 rounds (at least one, at most warm_start_rounds). Measured against p / 4, p / 8
+    // and a flat 8 on the controller's cycle and a Table IV-V sweep (doc/solver.md).
+    const Index rounds = std::clamp<Index>((pinned_end - k0) / 2, 1, settings->warm_start_rounds);
     r_valid = false;
     for (Index round = 0;; ++round) {
       // Range-space part: Tᵀ u = residuals of the pinned rows (zero for the other active rows).
@@ -923,7 +926,7 @@ struct Solver::Workspace {
       }
       d_stale = true;
       if (blocking >= 0) take_blocking(begin, end, blocking, at_upper, /*update_r=*/true);
-      if (blocking < 0 || round + 1 >= kGuidedRounds) {
+      if (blocking < 0 || round + 1 >= rounds) {
         // Give up: release the rows still pinned (off their bounds, they are not active). R is
         // rebuilt once by the iterations rather than updated for every release.
         r_valid = false;

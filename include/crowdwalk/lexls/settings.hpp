@@ -36,6 +36,11 @@ struct Settings {
   /// Every this many factorization updates, the factors are recomputed from scratch to bound
   /// rounding drift.
   Index refactorization_period = 200;
+  /// Warm start with a working-set guess: at most this many guided steps per level, each aimed
+  /// at the least-squares point of the guessed active set; a row that blocks one joins the
+  /// active set and the next is aimed again (doc/solver.md, "Warm start"). 1 = one try, the guess
+  /// is dropped at the first blocking row.
+  Index warm_start_rounds = 8;
 
   /// Calls f(name, field) for every field, in declaration order (drives files, CLI, printing).
   template <class F>
@@ -48,6 +53,7 @@ struct Settings {
     f("iteration_limit_per_row", iteration_limit_per_row);
     f("degenerate_steps_before_bland", degenerate_steps_before_bland);
     f("refactorization_period", refactorization_period);
+    f("warm_start_rounds", warm_start_rounds);
   }
 
   /// Throws crowdwalk::InvalidInput naming the field when a value is out of its range.
