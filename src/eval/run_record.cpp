@@ -102,30 +102,4 @@ bool RunRecord::same_outcome(const RunRecord& other) const {
   return a == b;
 }
 
-AlarmSummary summarize_alarms(std::span<const double> cycle_times, std::span<const std::uint8_t> alarms,
-                              std::optional<double> failure_time) {
-  require(cycle_times.size() == alarms.size(), "summarize_alarms: alarms: expected " +
-                                                   std::to_string(cycle_times.size()) + " flags (one per cycle), got " +
-                                                   std::to_string(alarms.size()));
-  AlarmSummary s;
-  // The last cycle at or before the failure, and the start of the alarmed run that reaches it.
-  std::optional<std::size_t> standing_since;
-  for (std::size_t k = 0; k < alarms.size(); ++k) {
-    if (failure_time && cycle_times[k] > *failure_time) break;
-    if (alarms[k] != 0) {
-      ++s.alarm_cycles;
-      if (!s.first_alarm_time) s.first_alarm_time = cycle_times[k];
-      if (!standing_since) standing_since = k;
-    } else {
-      standing_since.reset();
-    }
-  }
-  if (failure_time) {
-    s.anticipation_time = standing_since ? *failure_time - cycle_times[*standing_since] : 0.0;
-  } else {
-    s.false_alarm = s.alarm_cycles > 0;
-  }
-  return s;
-}
-
 }  // namespace crowdwalk::eval

@@ -154,32 +154,5 @@ TEST(RunRecord, ValidateCatchesContradictions) {
   EXPECT_FALSE(g.same_outcome(h));
 }
 
-TEST(Alarms, FirstAlarmAnticipationAndFalseAlarm) {
-  const std::vector<double> t{0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7};
-  // An alarm that came and went, then one still standing at the failure at 0.75 s.
-  const std::vector<std::uint8_t> alarms{0, 1, 1, 0, 0, 1, 1, 1};
-  const AlarmSummary s = summarize_alarms(t, alarms, 0.75);
-  EXPECT_EQ(s.first_alarm_time, 0.1);
-  ASSERT_TRUE(s.anticipation_time);
-  EXPECT_NEAR(*s.anticipation_time, 0.25, 1e-15);
-  EXPECT_EQ(s.alarm_cycles, 5);
-  EXPECT_FALSE(s.false_alarm);
-  // The alarm dropped before the failure: anticipation 0.
-  const std::vector<std::uint8_t> dropped{0, 1, 1, 1, 1, 1, 1, 0};
-  EXPECT_EQ(summarize_alarms(t, dropped, 0.75).anticipation_time, 0.0);
-  // Cycles after the failure do not count.
-  const AlarmSummary early = summarize_alarms(t, alarms, 0.35);
-  EXPECT_EQ(early.alarm_cycles, 2);
-  EXPECT_EQ(early.anticipation_time, 0.0);
-  // No failure: an alarm is a false alarm; the anticipation time does not apply.
-  const AlarmSummary ok = summarize_alarms(t, alarms, std::nullopt);
-  EXPECT_TRUE(ok.false_alarm);
-  EXPECT_FALSE(ok.anticipation_time);
-  const AlarmSummary quiet = summarize_alarms(t, std::vector<std::uint8_t>(8, 0), std::nullopt);
-  EXPECT_FALSE(quiet.false_alarm);
-  EXPECT_FALSE(quiet.first_alarm_time);
-  EXPECT_THROW((void)summarize_alarms(t, std::vector<std::uint8_t>(3, 0), std::nullopt), InvalidInput);
-}
-
 }  // namespace
 }  // namespace crowdwalk::eval

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 
@@ -111,21 +110,5 @@ struct RunRecord {
   [[nodiscard]] bool same_outcome(const RunRecord& other) const;
   bool operator==(const RunRecord&) const = default;
 };
-
-/// The times of the alarm over a run, from its per-cycle alarm flags (cycle k at t_k = k·T).
-struct AlarmSummary {
-  std::optional<double> first_alarm_time{};
-  std::optional<double> anticipation_time{};
-  bool false_alarm = false;
-  Index alarm_cycles = 0;
-};
-
-/// first_alarm_time = the first t_k with the alarm; for a failure at failure_time, the
-/// anticipation time = failure_time − t_j, where t_j starts the run of consecutive alarmed cycles
-/// that reaches the last cycle before the failure (the earliest alarm still standing), 0 when the
-/// alarm is down at that cycle; false_alarm = some alarm and no failure. `alarms[k]` is cycle k's
-/// flag, `cycle_times[k]` its time (same length; throws crowdwalk::InvalidInput otherwise).
-[[nodiscard]] AlarmSummary summarize_alarms(std::span<const double> cycle_times, std::span<const std::uint8_t> alarms,
-                                            std::optional<double> failure_time);
 
 }  // namespace crowdwalk::eval
