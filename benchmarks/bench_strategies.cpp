@@ -8,8 +8,17 @@
 // simulation. At the end of the recording the strategy is reset (untimed) and the replay starts
 // again. Counters: solves per cycle, solver iterations per cycle, rows and levels of the last
 // hierarchy.
+//
+// BM_AlarmCycle_*: the cycles with the alarm raised, alone (manual time: each timed iteration
+// replays, untimed, the cycles up to the next alarmed one and times that one). There the
+// deferrable stop scans shorter horizons (up to N − N_min + 1 solves in one cycle) and the
+// emergency stop solves its stop hierarchy. Recorded with the paper's field of view R = 4 m (no
+// perception error) on the first Table III crowd from seed 2016 on whose run the strategy
+// raises an alarm; counters: alarmed cycles in the recording, crowd seed, solves per alarmed
+// cycle.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -31,11 +40,13 @@ constexpr double kCollision = 0.5 - 1e-3;  // d0 − tolerance [m]
 struct RecordedCycle {
   strategies::CycleInput input;  // people filled at replay time
   std::vector<crowd::PerceivedPerson> people;
+  bool alarm = false;            // the strategy raised the alarm in this cycle
 };
 
 struct Recording {
   std::vector<RecordedCycle> cycles;
   double perceived = 0.0;  // mean number of perceived people per cycle
+  int alarms = 0;          // cycles with the alarm
 };
 
 std::unique_ptr<strategies::Strategy> make(const std::string& name) {
@@ -46,11 +57,11 @@ std::unique_ptr<strategies::Strategy> make(const std::string& name) {
 
 // The closed loop of the sim module, reduced to what the strategies see; stops at a collision or
 // a fall (1 mm tolerance), as a run would.
-Recording record(const std::string& name) {
+Recording record(const std::string& name, std::uint64_t crowd_seed = 2016, double fov_radius = 100.0) {
   const walking::RobotSettings robot;
-  const crowd::Crowd crowd = crowd::generate_crowd(crowd::CrowdSettings{}, 2016);
+  const crowd::Crowd crowd = crowd::generate_crowd(crowd::CrowdSettings{}, crowd_seed);
   crowd::PerceptionSettings perception;
-  perception.fov_radius = 100.0;
+  perception.fov_radius = fov_radius;
   auto strategy = make(name);
   walking::Plant plant(robot);
   plant.reset(walking::initial_state(robot));
@@ -72,7 +83,10 @@ Recording record(const std::string& name) {
     out.perceived += static_cast<double>(c.people.size());
     strategies::CycleInput input = c.input;
     input.people = c.people;
-    strategies::apply(strategy->decide(input), plant);
+    const strategies::Decision& d = strategy->decide(input);
+    c.alarm = d.alarm;
+    out.alarms += d.alarm ? 1 : 0;
+    strategies::apply(d, plant);
   }
   out.perceived /= static_cast<double>(out.cycles.size());
   return out;
@@ -107,6 +121,49 @@ void control_cycle(benchmark::State& state, const std::string& name) {
   state.counters["levels"] = static_cast<double>(h.num_levels());
 }
 
+// The alarmed cycles alone (see the file comment).
+void alarm_cycle(benchmark::State& state, const std::string& name) {
+  Recording recording;
+  std::uint64_t seed = 2016;
+  for (; seed < 2016 + 40; ++seed) {
+    recording = record(name, seed, 4.0);
+    if (recording.alarms > 0) break;
+  }
+  if (recording.alarms == 0) {
+    state.SkipWithError("no alarm on 40 crowds");
+    return;
+  }
+  auto strategy = make(name);
+  std::size_t k = 0;
+  double solves = 0.0;
+  for (auto _ : state) {
+    // Untimed: the cycles before the next alarmed one (they set the warm starts and stored plans).
+    for (;;) {
+      if (k == recording.cycles.size()) {
+        k = 0;
+        strategy->reset();
+      }
+      if (recording.cycles[k].alarm) break;
+      strategies::CycleInput input = recording.cycles[k].input;
+      input.people = recording.cycles[k].people;
+      benchmark::DoNotOptimize(strategy->decide(input).jerk);
+      ++k;
+    }
+    strategies::CycleInput input = recording.cycles[k].input;
+    input.people = recording.cycles[k].people;
+    const auto start = std::chrono::steady_clock::now();
+    const strategies::Decision& d = strategy->decide(input);
+    benchmark::DoNotOptimize(d.jerk);
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    solves += static_cast<double>(d.solves);
+    ++k;
+  }
+  state.counters["solves"] = benchmark::Counter(solves, benchmark::Counter::kAvgIterations);
+  state.counters["alarm_cycles"] = recording.alarms;
+  state.counters["cycles"] = static_cast<double>(recording.cycles.size());
+  state.counters["crowd_seed"] = static_cast<double>(seed);
+}
+
 void BM_Cycle_EmergencyStop(benchmark::State& s) { control_cycle(s, "emergency-stop"); }
 void BM_Cycle_DeferrableStop(benchmark::State& s) { control_cycle(s, "deferrable-stop"); }
 void BM_Cycle_RelaxedCollisions(benchmark::State& s) { control_cycle(s, "relaxed-collisions"); }
@@ -116,6 +173,10 @@ BENCHMARK(BM_Cycle_EmergencyStop)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Cycle_DeferrableStop)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Cycle_RelaxedCollisions)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Cycle_RelaxedAll)->Unit(benchmark::kMicrosecond);
+void BM_AlarmCycle_EmergencyStop(benchmark::State& s) { alarm_cycle(s, "emergency-stop"); }
+void BM_AlarmCycle_DeferrableStop(benchmark::State& s) { alarm_cycle(s, "deferrable-stop"); }
+BENCHMARK(BM_AlarmCycle_EmergencyStop)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AlarmCycle_DeferrableStop)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
