@@ -222,6 +222,62 @@ std::vector<Index> shift_sources(const std::string& family, Index levels) {
   return src;
 }
 
+/// The sample a row belongs to: the last jerk sample it touches (the largest jerk column with a
+/// nonzero coefficient, modulo N, over the x and y blocks), −1 for a row without jerks.
+Index row_sample(const Hierarchy& h, Index r) {
+  Index sample = -1;
+  for (Index c = 0; c < 2 * kSamples; ++c) {
+    if (h.A(r, c) != 0.0) sample = std::max(sample, c % kSamples);
+  }
+  return sample;
+}
+
+/// Source levels of the sample-shifted guess (map_working_set_by_sample), by family: as
+/// shift_sources, except that F and the emergency stop's levels take their own previous states
+/// (shifted by sample inside the level) and the last sample level its own (the last sample
+/// repeated, as in shift_x).
+std::vector<Index> sample_sources(const std::string& family, Index levels) {
+  std::vector<Index> src(static_cast<std::size_t>(levels));
+  for (Index L = 0; L < levels; ++L) src[static_cast<std::size_t>(L)] = L;
+  const Index last_sample = levels - 3;
+  if (family == "relaxed-all") {
+    for (Index L = 0; L < last_sample; ++L) src[static_cast<std::size_t>(L)] = L + 1;
+  } else if (family == "relaxed-collisions") {
+    for (Index L = 1; L < last_sample; ++L) src[static_cast<std::size_t>(L)] = L + 1;
+  }
+  return src;
+}
+
+/// Working-set guess for `h`, shifted by one sample row by row: row r of level L, of sample s
+/// (row_sample) and rank j among the rows of L with sample s, takes the state of the row of
+/// rank j among the previous cycle's rows of level source[L] with sample s + 1 (s itself at the
+/// last sample and for rows without jerks); inactive when there is no such row. This is what
+/// the controller does with its row keys (block, absolute sample, local index), recovered from
+/// the coefficients since the files carry no keys.
+std::vector<RowState> map_working_set_by_sample(const Hierarchy& prev_h, std::span<const RowState> prev_ws,
+                                                const Hierarchy& h, std::span<const Index> source) {
+  // prev_rows[(level, sample + 1)] = the previous cycle's rows of that level and sample, in order.
+  std::map<std::pair<Index, Index>, std::vector<Index>> prev_rows;
+  for (Index L = 0; L < prev_h.num_levels(); ++L) {
+    for (Index r = prev_h.level_begin(L); r < prev_h.level_end(L); ++r) prev_rows[{L, row_sample(prev_h, r)}].push_back(r);
+  }
+  std::vector<RowState> ws(static_cast<std::size_t>(h.num_rows()), RowState::kInactive);
+  for (Index L = 0; L < h.num_levels(); ++L) {
+    const Index src = source[static_cast<std::size_t>(L)];
+    if (src < 0 || src >= prev_h.num_levels()) continue;
+    std::map<Index, Index> rank;  // sample → rows of this level seen so far
+    for (Index r = h.level_begin(L); r < h.level_end(L); ++r) {
+      const Index sample = row_sample(h, r);
+      const Index j = rank[sample]++;
+      const Index from = sample < 0 ? sample : std::min(sample + 1, kSamples - 1);
+      const auto it = prev_rows.find({src, from});
+      if (it == prev_rows.end() || j >= static_cast<Index>(it->second.size())) continue;
+      ws[static_cast<std::size_t>(r)] = prev_ws[static_cast<std::size_t>(it->second[static_cast<std::size_t>(j)])];
+    }
+  }
+  return ws;
+}
+
 // ---- (b) random conflicting hierarchies of the paper's size
 
 /// Seeded generator of conflicting hierarchies: n = 40 variables, 530 rows, 20 levels.
@@ -418,6 +474,16 @@ Workload build_workload(const std::string& group, const std::string& family, con
     s.x = file.solution_guess.value_or(Vector::Zero(file.hierarchy.num_variables()));
     s.working_set = file.working_set;
     w.solves.push_back(std::move(s));
+  } else if (mode == "warm_sample") {
+    // Cycle c from cycle c−1's (cold) solution, the working set shifted by sample row by row.
+    for (std::size_t c = 1; c < count; ++c) {
+      Solve s = cold_solve(p, c);
+      s.warm = true;
+      s.x = shift_x(p.cold[c - 1].x, p.hierarchies[c].num_variables());
+      s.working_set = map_working_set_by_sample(p.hierarchies[c - 1], p.cold[c - 1].working_set, p.hierarchies[c],
+                                                sample_sources(family, p.hierarchies[c].num_levels()));
+      w.solves.push_back(std::move(s));
+    }
   } else if (mode == "warm_x" || mode == "warm_shifted" || mode == "warm_shifted_noF") {
     // Cycle c from cycle c−1's (cold) solution: cycles 1..39, 39 solves.
     for (std::size_t c = 1; c < count; ++c) {
@@ -443,7 +509,7 @@ struct WorkloadKey {
 std::vector<WorkloadKey> all_workload_keys() {
   std::vector<WorkloadKey> keys;
   for (const auto& f : kFamilies) {
-    for (const char* m : {"cold", "warm_x", "warm_shifted", "warm_self"}) keys.push_back({"mpc-sequence", f, m});
+    for (const char* m : {"cold", "warm_x", "warm_shifted", "warm_sample", "warm_self"}) keys.push_back({"mpc-sequence", f, m});
     if (f == "relaxed-collisions") keys.push_back({"mpc-sequence", f, "warm_shifted_noF"});
   }
   keys.push_back({"random", "conflicting-40x530x20", "cold"});

@@ -39,7 +39,7 @@ PAPER_MS = 10.0                 # paper Sec. V: 530 rows, 20 levels, 40 variable
 TARGET_SPEEDUP = 10.0           # >= 10x faster than LexLS cold on every family
 TARGET_WARM_US = 50.0           # warm-started median along the sequence <= 50 us
 FAMILIES = ["emergency-stop", "relaxed-collisions", "relaxed-all"]
-MODES = ["cold", "warm_x", "warm_shifted", "warm_shifted_noF", "warm_self"]
+MODES = ["cold", "warm_x", "warm_shifted", "warm_shifted_noF", "warm_sample", "warm_self"]
 
 
 def q(values, p):
@@ -229,14 +229,15 @@ def main():
                 verdicts.append((f"cold ≥ {TARGET_SPEEDUP:.0f}× faster than LexLS, {label}",
                                  f"median {f1(s['med'])} µs vs {ref} ms = {speed:.1f}× (CPU time: "
                                  f"{ref * 1000.0 / s['cpu_med']:.1f}×)", speed >= TARGET_SPEEDUP))
-            if mode in ("warm_x", "warm_shifted"):
+            if mode in ("warm_x", "warm_shifted", "warm_sample"):
                 verdicts.append((f"warm median ≤ {TARGET_WARM_US:.0f} µs, {label}, {mode}",
                                  f"{f1(s['med'])} µs (CPU {f1(s['cpu_med'])} µs)", s["med"] <= TARGET_WARM_US))
     w("")
     w("warm_x / warm_shifted: cycles 1–39, each from cycle c−1's solution; warm_self: each file from its own "
       "solution and working set (best case, not a control loop). For emergency-stop, warm_shifted is x only "
       "(= warm_x). warm_shifted_noF (relaxed-collisions only, a diagnostic): warm_shifted without the guess "
-      "for level F, whose rows the brief's rule copies unshifted.")
+      "for level F, whose rows the brief's rule copies unshifted. warm_sample: x as warm_x, the working set "
+      "shifted by one sample row by row (each row's sample read off its last jerk column; doc/benchmarks.md 1.1).")
     w("")
 
     # --- (b) random
