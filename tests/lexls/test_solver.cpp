@@ -122,6 +122,59 @@ TEST(LexlsSolver, ParallelRowBelowAnInequality) {
   EXPECT_EQ(count, 0) << count << " of 60 multiples wrong:\n" << wrong;
 }
 
+// A level whose optimum is unique ends the solve (the levels below are only evaluated:
+// Info::levels_with_freedom counts the levels solved); the traps are optima that look unique to
+// a curvature test but are not: a W row at v = 0 (curvature on one side only) and an active
+// inequality with a zero multiplier. Each case gives x exactly (checked against its closed
+// form) and the number of levels solved (doc/solver.md, "Uniqueness").
+TEST(LexlsSolver, UniqueOptimumEndsTheSolveAndOnlyThen) {
+  struct Case {
+    const char* name;
+    Index n;
+    std::vector<Index> sizes;
+    std::vector<std::vector<double>> rows;  // a..., lower, upper
+    std::vector<double> x;                  // the lexicographic optimum (least norm where free)
+    Index levels_solved;
+  };
+  const double inf = kInfinity;
+  const std::vector<Case> cases = {
+      // Level 0 fixes x = (1, 2) (two equalities, full rank): level 1 is not solved.
+      {"two equalities fix x", 2, {2, 1}, {{1, 0, 1, 1}, {0, 1, 2, 2}, {1, 1, 10, inf}}, {1.0, 2.0}, 1},
+      // Conflicting equalities, least squares with full rank: unique, level 1 not solved.
+      {"least squares of full rank", 2, {3, 1}, {{1, 0, 0, 0}, {0, 1, 0, 0}, {1, 1, 3, 3}, {1, -1, 5, 5}},
+       {1.0, 1.0}, 1},
+      // x1 ≥ 5 violated at x = 0 enters W and ends at v = 0: the optimal set is x1 ≥ 5, not a point;
+      // level 1 must still move x1 to 7.
+      {"W row at v = 0 holds one side", 1, {1, 1}, {{1, 5, inf}, {1, 7, 7}}, {7.0}, 2},
+      // Level 0: x2 = 0 and x1 ≥ 2 (violated at x = 0): ends at (2, 0) with the inequality in W at
+      // v = 0, full rank on paper; level 1 (x1 = 4) must still move x1.
+      {"W row at v = 0 next to an equality", 2, {2, 1}, {{0, 1, 0, 0}, {1, 0, 2, inf}, {1, 0, 4, 4}}, {4.0, 0.0}, 2},
+      // Level 0: x1 ≤ 1 (hard for level 1). Level 1: x1 = 1 exactly reachable, so x1 ≤ 1 active
+      // with a zero multiplier and x2 free: not unique; level 2 sets x2 = 3.
+      {"zero multiplier at an active inequality", 2, {1, 1, 1}, {{1, 0, -inf, 1}, {1, 0, 1, 1}, {0, 1, 3, 3}},
+       {1.0, 3.0}, 3},
+      // Level 0: x1 ≤ 1. Level 1: x1 = 2 and x2 = 0 pull against it: x1 = 1 with a positive
+      // multiplier, x2 = 0 by the equality: unique, level 2 (x2 = 3) is not solved.
+      {"positive multiplier at an active inequality", 2, {1, 2, 1}, {{1, 0, -inf, 1}, {1, 0, 2, 2}, {0, 1, 0, 0}, {0, 1, 3, 3}},
+       {1.0, 0.0}, 2},
+  };
+  Solver solver;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Hierarchy h(c.n, c.sizes);
+    for (Index i = 0; i < h.num_rows(); ++i) {
+      const auto& r = c.rows[static_cast<std::size_t>(i)];
+      Vector a(c.n);
+      for (Index k = 0; k < c.n; ++k) a[k] = r[static_cast<std::size_t>(k)];
+      h.set_row(i, a, r[static_cast<std::size_t>(c.n)], r[static_cast<std::size_t>(c.n) + 1]);
+    }
+    const Result& res = solver.solve(h);
+    EXPECT_EQ(contract_errors(h, res), "");
+    for (Index k = 0; k < c.n; ++k) EXPECT_NEAR(res.x[k], c.x[static_cast<std::size_t>(k)], 1e-12) << "x[" << k << "]";
+    EXPECT_EQ(res.info.levels_with_freedom, c.levels_solved);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Small random hierarchies against the exact enumeration (Oracle A).
 
