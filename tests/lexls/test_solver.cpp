@@ -39,6 +39,18 @@ constexpr std::uint64_t kPlantedConflictStream = 2004;
 /// doc/solver-testing.md for the calibration.
 constexpr double kTol = oracle::kLevelTolerance;
 
+/// A hierarchy of n variables and the given level sizes, row i = (a..., lower, upper).
+Hierarchy from_rows(Index n, const std::vector<Index>& sizes, const std::vector<std::vector<double>>& rows) {
+  Hierarchy h(n, sizes);
+  for (Index i = 0; i < h.num_rows(); ++i) {
+    const auto& r = rows[static_cast<std::size_t>(i)];
+    Vector a(n);
+    for (Index k = 0; k < n; ++k) a[k] = r[static_cast<std::size_t>(k)];
+    h.set_row(i, a, r[static_cast<std::size_t>(n)], r[static_cast<std::size_t>(n) + 1]);
+  }
+  return h;
+}
+
 TEST(LexlsSolver, HandSolvedExamples) {
   struct Case {
     const char* name;
@@ -76,13 +88,7 @@ TEST(LexlsSolver, HandSolvedExamples) {
   Solver solver;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    Hierarchy h(c.n, c.sizes);
-    for (Index i = 0; i < h.num_rows(); ++i) {
-      const auto& r = c.rows[static_cast<std::size_t>(i)];
-      Vector a(c.n);
-      for (Index k = 0; k < c.n; ++k) a[k] = r[static_cast<std::size_t>(k)];
-      h.set_row(i, a, r[static_cast<std::size_t>(c.n)], r[static_cast<std::size_t>(c.n) + 1]);
-    }
+    const Hierarchy h = from_rows(c.n, c.sizes, c.rows);
     const Result& res = solver.solve(h);
     EXPECT_EQ(contract_errors(h, res), "");
     const Vector ours = recomputed_levels(h, res);
@@ -161,13 +167,7 @@ TEST(LexlsSolver, UniqueOptimumEndsTheSolveAndOnlyThen) {
   Solver solver;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    Hierarchy h(c.n, c.sizes);
-    for (Index i = 0; i < h.num_rows(); ++i) {
-      const auto& r = c.rows[static_cast<std::size_t>(i)];
-      Vector a(c.n);
-      for (Index k = 0; k < c.n; ++k) a[k] = r[static_cast<std::size_t>(k)];
-      h.set_row(i, a, r[static_cast<std::size_t>(c.n)], r[static_cast<std::size_t>(c.n) + 1]);
-    }
+    const Hierarchy h = from_rows(c.n, c.sizes, c.rows);
     const Result& res = solver.solve(h);
     EXPECT_EQ(contract_errors(h, res), "");
     for (Index k = 0; k < c.n; ++k) EXPECT_NEAR(res.x[k], c.x[static_cast<std::size_t>(k)], 1e-12) << "x[" << k << "]";
