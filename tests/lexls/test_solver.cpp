@@ -585,6 +585,9 @@ TEST(LexlsSolver, ErrorMessages) {
   wrong.iteration_limit_per_row = 0;
   EXPECT_EQ(message_of([&] { solver.set_settings(wrong); }),
             "lexls::Settings::iteration_limit_per_row: expected >= 1, got 0");
+  wrong = Settings{};
+  wrong.warm_start_rounds = 0;
+  EXPECT_EQ(message_of([&] { solver.set_settings(wrong); }), "lexls::Settings::warm_start_rounds: expected >= 1, got 0");
   EXPECT_EQ(solver.settings().feasibility_tolerance, Settings{}.feasibility_tolerance);  // unchanged
   // A bad call leaves the solver usable.
   EXPECT_EQ(solver.solve(h).info.status, Status::kSolved);
