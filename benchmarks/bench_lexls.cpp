@@ -278,6 +278,49 @@ std::vector<RowState> map_working_set_by_sample(const Hierarchy& prev_h, std::sp
   return ws;
 }
 
+/// The first sample at which each footstep variable of `h` appears (the smallest row_sample over
+/// the rows with jerks that have a nonzero coefficient in its x column), −1 if none.
+std::vector<Index> footstep_first_samples(const Hierarchy& h) {
+  const Index m = (h.num_variables() - 2 * kSamples) / 2;
+  std::vector<Index> first(static_cast<std::size_t>(m), -1);
+  for (Index r = 0; r < h.num_rows(); ++r) {
+    const Index sample = row_sample(h, r);
+    if (sample < 0) continue;
+    for (Index j = 0; j < m; ++j) {
+      if (h.A(r, 2 * kSamples + j) == 0.0) continue;
+      Index& f = first[static_cast<std::size_t>(j)];
+      if (f < 0 || sample < f) f = sample;
+    }
+  }
+  return first;
+}
+
+/// As shift_x, but each footstep of cycle c takes the position of the footstep of cycle c−1 that
+/// starts one sample later in that cycle's horizon (the same step, matched by its absolute first
+/// sample, as the controller matches them); a footstep with no match (a step just entering the
+/// horizon) takes the last footstep of cycle c−1 that has one, the nearest known place.
+Vector shift_x_by_step(const Vector& prev, const Hierarchy& prev_h, const Hierarchy& h) {
+  Vector x = shift_x(prev, h.num_variables());
+  const Index m_prev = (prev.size() - 2 * kSamples) / 2;
+  const Index m_new = (h.num_variables() - 2 * kSamples) / 2;
+  const std::vector<Index> first_prev = footstep_first_samples(prev_h);
+  const std::vector<Index> first_new = footstep_first_samples(h);
+  for (Index j = 0; j < m_new; ++j) {
+    Index source = m_prev - 1;
+    for (Index i = 0; i < m_prev; ++i) {
+      if (first_new[static_cast<std::size_t>(j)] >= 0 &&
+          first_prev[static_cast<std::size_t>(i)] == first_new[static_cast<std::size_t>(j)] + 1) {
+        source = i;
+        break;
+      }
+    }
+    if (source < 0) continue;
+    x[2 * kSamples + j] = prev[2 * kSamples + source];
+    x[2 * kSamples + m_new + j] = prev[2 * kSamples + m_prev + source];
+  }
+  return x;
+}
+
 // ---- (b) random conflicting hierarchies of the paper's size
 
 /// Seeded generator of conflicting hierarchies: n = 40 variables, 530 rows, 20 levels.
@@ -479,7 +522,7 @@ Workload build_workload(const std::string& group, const std::string& family, con
     for (std::size_t c = 1; c < count; ++c) {
       Solve s = cold_solve(p, c);
       s.warm = true;
-      s.x = shift_x(p.cold[c - 1].x, p.hierarchies[c].num_variables());
+      s.x = shift_x_by_step(p.cold[c - 1].x, p.hierarchies[c - 1], p.hierarchies[c]);
       s.working_set = map_working_set_by_sample(p.hierarchies[c - 1], p.cold[c - 1].working_set, p.hierarchies[c],
                                                 sample_sources(family, p.hierarchies[c].num_levels()));
       w.solves.push_back(std::move(s));
