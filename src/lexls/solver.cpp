@@ -527,14 +527,21 @@ struct Solver::Workspace {
     // The smallest singular value of A_W Z, clearly above what the solver's rank decisions
     // treat as rounding (rank_tolerance × ‖A_W‖_F, as in exact_step and hard_add) and above
     // the step regularization ε (R's own floor).
-    double norm_sq = 0.0;
-    for (Index i = level_begin_; i < level_end_; ++i) {
-      if (is_objective(status[static_cast<std::size_t>(i)])) norm_sq += row_norm[i] * row_norm[i];
-    }
-    const double floor = kUniqueMargin * std::max(settings->rank_tolerance * std::sqrt(norm_sq), eps);
+    const double floor =
+        kUniqueMargin * std::max(settings->rank_tolerance * objective_frobenius_norm(level_begin_, level_end_), eps);
     if (r_valid) return min_singular_value_estimate(R, rr) > floor;
     if (exact_landed && exact_full_rank) return min_singular_value_estimate(M, rr) > floor;
     return false;
+  }
+
+  // ‖A_W‖_F of the objective rows among [begin, end), from the rows' norms: the scale of the
+  // level's rank decisions (exact_step, optimum_unique).
+  [[nodiscard]] double objective_frobenius_norm(Index begin, Index end) const {
+    double sum = 0.0;
+    for (Index i = begin; i < end; ++i) {
+      if (is_objective(status[static_cast<std::size_t>(i)])) sum += row_norm[i] * row_norm[i];
+    }
+    return std::sqrt(sum);
   }
 
   // True when one proximal refinement step makes the regularized optimum exact (see iterate).
@@ -1154,12 +1161,8 @@ struct Solver::Workspace {
     ++info.refactorizations;
     // The scale is ‖A_W‖_F (computed from the rows, not from A_W Z, which may be all rounding):
     // it bounds every column norm of A_W Z.
-    double scale_sq = 0.0;
-    for (Index i = begin; i < end; ++i) {
-      if (is_objective(status[static_cast<std::size_t>(i)])) scale_sq += row_norm[i] * row_norm[i];
-    }
     for (Index c = 0; c < rr; ++c) pivot[static_cast<std::size_t>(c)] = c;
-    const double threshold = settings->rank_tolerance * std::sqrt(scale_sq);
+    const double threshold = settings->rank_tolerance * objective_frobenius_norm(begin, end);
     const Index steps = std::min(rows, rr);
     Index rank = 0;
     for (; rank < steps; ++rank) {
