@@ -41,6 +41,13 @@ struct RecordedCycle {
   strategies::CycleInput input;  // people filled at replay time
   std::vector<crowd::PerceivedPerson> people;
   bool alarm = false;            // the strategy raised the alarm in this cycle
+
+  /// The strategy's input for this cycle: the recorded state with its perceived people.
+  [[nodiscard]] strategies::CycleInput replay() const {
+    strategies::CycleInput in = input;
+    in.people = people;
+    return in;
+  }
 };
 
 struct Recording {
@@ -81,8 +88,7 @@ Recording record(const std::string& name, std::uint64_t crowd_seed = 2016, doubl
     c.input = strategies::make_cycle_input(plant, c.people, {0.5, 0.0});
     c.input.people = {};
     out.perceived += static_cast<double>(c.people.size());
-    strategies::CycleInput input = c.input;
-    input.people = c.people;
+    const strategies::CycleInput input = c.replay();
     const strategies::Decision& d = strategy->decide(input);
     c.alarm = d.alarm;
     out.alarms += d.alarm ? 1 : 0;
@@ -99,8 +105,7 @@ void control_cycle(benchmark::State& state, const std::string& name) {
   double solves = 0.0, iterations = 0.0;
   for (auto _ : state) {
     RecordedCycle const& c = recording.cycles[k];
-    strategies::CycleInput input = c.input;
-    input.people = c.people;
+    const strategies::CycleInput input = c.replay();
     const strategies::Decision& d = strategy->decide(input);
     solves += static_cast<double>(d.solves);
     iterations += static_cast<double>(d.iterations);
@@ -144,13 +149,10 @@ void alarm_cycle(benchmark::State& state, const std::string& name) {
         strategy->reset();
       }
       if (recording.cycles[k].alarm) break;
-      strategies::CycleInput input = recording.cycles[k].input;
-      input.people = recording.cycles[k].people;
-      benchmark::DoNotOptimize(strategy->decide(input).jerk);
+      benchmark::DoNotOptimize(strategy->decide(recording.cycles[k].replay()).jerk);
       ++k;
     }
-    strategies::CycleInput input = recording.cycles[k].input;
-    input.people = recording.cycles[k].people;
+    const strategies::CycleInput input = recording.cycles[k].replay();
     const auto start = std::chrono::steady_clock::now();
     const strategies::Decision& d = strategy->decide(input);
     benchmark::DoNotOptimize(d.jerk);
