@@ -26,6 +26,8 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/Cholesky>
+
 #include "crowdwalk/core/error.hpp"
 
 namespace crowdwalk::lexls {
@@ -105,6 +107,7 @@ struct Solver::Workspace {
   Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
   Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
   bool r_valid = false;
+  bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
   bool skip_least_norm = false;
   RowMatrix gathered;              // (m × n) objective rows of a level, gathered for rebuild_r
   Matrix M;                        // ((m + n) × (n + 1)) scratch of rebuild_r
@@ -125,6 +128,7 @@ struct Solver::Workspace {
   static constexpr double kStrictFactor = 1e4;          // see optimum_unique
   static constexpr double kUniqueMargin = 1e3;          // see optimum_unique
   static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
+  static constexpr double kNormalConditioning = 1e-4;   // see cholesky_r
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
@@ -212,6 +216,19 @@ struct Solver::Workspace {
   }
 
   // ------------------------------------------------------------------ hard set updates
+  // Columns (a, b) of Q (n entries each, contiguous) rotated by gv, as Givens::apply on each
+  // row: a plain loop over two restrict pointers, which the compiler vectorizes.
+  void rotate_q_columns(Index a, Index b, const Givens& gv) {
+    double* __restrict qa = &Q(0, a);
+    double* __restrict qb = &Q(0, b);
+    const double c = gv.c, s = gv.s;
+    for (Index row = 0; row < n; ++row) {
+      const double u = qa[row], v = qb[row];
+      qa[row] = c * u + s * v;
+      qb[row] = -s * u + c * v;
+    }
+  }
+
   // Adds row i to the active hard set. Returns false (and changes nothing) when it is linearly
   // dependent on the rows already active. With update_r, R and d are carried along.
   bool hard_add(Index i, bool update_r) {
@@ -228,7 +245,7 @@ struct Solver::Workspace {
       const Givens gv = Givens::zeroing(w[c - 1], w[c], &rho);
       w[c - 1] = rho;
       w[c] = 0.0;
-      for (Index row = 0; row < n; ++row) gv.apply(Q(row, c - 1), Q(row, c));
+      rotate_q_columns(c - 1, c, gv);
       if (update_r && r_valid) {
         // Columns (c−1, c) of Q are columns (c−1−k, c−k) of R: rotate them, then fix the fill
         // at R(c−k, c−1−k) with a row rotation.
@@ -281,7 +298,7 @@ struct Solver::Workspace {
       T(c, c) = rho;
       T(c + 1, c) = 0.0;
       for (Index col = c + 1; col + 1 < k; ++col) gv.apply(T(c, col), T(c + 1, col));
-      for (Index row = 0; row < n; ++row) gv.apply(Q(row, c), Q(row, c + 1));
+      rotate_q_columns(c, c + 1, gv);
       ++info.factorization_updates;
     }
     --k;
@@ -349,7 +366,7 @@ struct Solver::Workspace {
     for (Index c = rr - 1; c >= 0; --c) {
       const double scale = alpha + std::abs(z[c]);
       const double a = alpha / scale, b = z[c] / scale;
-      const double norm = std::hypot(a, b);
+      const double norm = std::sqrt(a * a + b * b);  // a, b in [0, 1] with a + |b| = 1: no overflow
       mu[c] = a / norm;
       g[c] = b / norm;
       alpha = scale * norm;
@@ -428,6 +445,7 @@ struct Solver::Workspace {
     Index rows = 0;
     for (Index i = begin; i < end; ++i) rows += is_objective(status[static_cast<std::size_t>(i)]) ? 1 : 0;
     r_valid = true;
+    r_normal = false;
     d_stale = false;
     ++info.refactorizations;
     if (2 * rows <= rr) {
@@ -439,22 +457,59 @@ struct Solver::Workspace {
       }
       return;
     }
-    // Gather the objective rows, then M = [A_W | b − y] (Q_Z) in one product.
-    Index row = 0;
+    // Gather the objective rows, then M = [A_W | b − y] (Q_Z) in one product. Single-variable
+    // rows (c e_j) need no product: their row of A_W Q_Z is c Q(j, Z); they go below the
+    // others (the factor does not depend on the order of the rows).
+    Index dense = 0;
+    Index simple_row = rows;
     for (Index i = begin; i < end; ++i) {
       if (!is_objective(status[static_cast<std::size_t>(i)])) continue;
-      gathered.row(row).head(n) = h->A.row(i);
-      M(row, rr) = objective_bound(i) - y[i];
-      ++row;
+      const Index sv = simple_var[static_cast<std::size_t>(i)];
+      if (sv >= 0 && !q_identity) {
+        --simple_row;
+        M.row(simple_row).head(rr) = simple_coef[i] * Q.row(sv).segment(k, rr);
+        M(simple_row, rr) = objective_bound(i) - y[i];
+        continue;
+      }
+      gathered.row(dense).head(n) = h->A.row(i);
+      M(dense, rr) = objective_bound(i) - y[i];
+      ++dense;
     }
     if (q_identity) {
-      M.topLeftCorner(rows, rr) = gathered.topRows(rows).leftCols(n);
+      M.topLeftCorner(dense, rr) = gathered.topRows(dense).leftCols(n);
     } else {
-      M.topLeftCorner(rows, rr).noalias() = gathered.topRows(rows).leftCols(n) * Q.block(0, k, n, rr);
+      M.topLeftCorner(dense, rr).noalias() = gathered.topRows(dense).leftCols(n) * Q.block(0, k, n, rr);
     }
+    if (cholesky_r(rows, rr)) return;
     M.block(rows, 0, rr, rr + 1).setZero();
     M.block(rows, 0, rr, rr).diagonal().setConstant(eps);
     householder_r(rows + rr, rr);
+  }
+
+  // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
+  // RᵀR = (A_W Z)ᵀ(A_W Z) + ε² I by a Cholesky factorization, Rᵀ d = (A_W Z)ᵀ (b_W − y_W).
+  // About rows·r² + r³/3 flops against Householder's 2 (rows + r) r², and a symmetric rank
+  // update that runs at matrix-product speed. Accepted only when R is well conditioned
+  // (diagonal ratio above kNormalConditioning, so that the squared condition number costs at
+  // most ~1e-8 relative); otherwise false, and the caller triangularizes M by Householder
+  // reflections. A factor from here is marked r_normal: the level's optimum is then refined
+  // once from the true residual before it is accepted (iterative refinement, see iterate).
+  bool cholesky_r(Index rows, Index cols) {
+    auto gram = R.topLeftCorner(cols, cols);
+    gram.triangularView<Eigen::Lower>().setZero();
+    gram.diagonal().setConstant(eps * eps);
+    gram.selfadjointView<Eigen::Lower>().rankUpdate(M.topLeftCorner(rows, cols).transpose());
+    Eigen::LLT<Eigen::Ref<Matrix>, Eigen::Lower> llt(gram);
+    if (llt.info() != Eigen::Success) return false;
+    const auto diag = gram.diagonal().cwiseAbs();
+    if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
+    // R = Lᵀ: the strict upper triangle from the lower, then the lower cleared (R's invariant).
+    gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
+    gram.triangularView<Eigen::StrictlyLower>().setZero();
+    d.head(cols).noalias() = M.topLeftCorner(rows, cols).transpose() * M.col(cols).head(rows);
+    gram.transpose().triangularView<Eigen::Lower>().solveInPlace(d.head(cols));
+    r_normal = true;
+    return true;
   }
 
   // In-place Householder triangularization of M(0:rows, 0:cols+1); R, d from its top.
@@ -604,6 +659,23 @@ struct Solver::Workspace {
     // The active inequalities of the level above stay; those this level does not want leave
     // through the multiplier test (a cheap update of R), which costs fewer iterations than
     // letting all go and finding them again.
+    // A level that every row satisfies at x (within the feasibility tolerance, equalities
+    // included) is solved where it stands: its optimum is zero. Its equality rows still become
+    // hard for the levels below (freeze_level), and rows the warm-start guess marks active are
+    // pinned by the next level's guided step. This is the usual case of a warm start's first
+    // levels; they used to enter W and cost a factorization and a step each.
+    bool any_violated = false;
+    for (Index i = begin; i < end && !any_violated; ++i) {
+      const double tol = feas_tol(i);
+      any_violated = y[i] > up[i] + tol || y[i] < lo[i] - tol;
+    }
+    if (!any_violated) {
+      for (Index i = begin; i < end; ++i) {
+        status[static_cast<std::size_t>(i)] = lo[i] == up[i] ? Row::kObjEquality : Row::kInactive;
+      }
+      if (!guess.empty()) activate_guessed_rows(begin, end, guess);
+      return Status::kSolved;
+    }
     bool any_objective = false;
     double level_scale = 0.0;
     for (Index i = begin; i < end; ++i) {
@@ -629,6 +701,22 @@ struct Solver::Workspace {
     r_valid = false;
     if (!guess.empty()) guided_step(begin, end, guess);
     return iterate(begin, end, /*least_norm=*/false);
+  }
+
+  // Rows of [begin, end) that the warm-start guess marks active and that x already holds at
+  // that bound (within the feasibility tolerance) join the hard set as active inequalities:
+  // they are where the guess says, so there is nothing to aim at (guided_step would pin them
+  // with a zero residual) and the levels below start on the guessed active set.
+  void activate_guessed_rows(Index begin, Index end, std::span<const RowState> guess) {
+    for (Index i = begin; i < end; ++i) {
+      if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+      const RowState gs = guess[static_cast<std::size_t>(i)];
+      const double tol = feas_tol(i);
+      Row s = Row::kInactive;
+      if (gs == RowState::kUpper && std::isfinite(up[i]) && y[i] >= up[i] - tol) s = Row::kHardUpper;
+      if (gs == RowState::kLower && std::isfinite(lo[i]) && y[i] <= lo[i] + tol) s = Row::kHardLower;
+      if (s != Row::kInactive && hard_add(i, false)) status[static_cast<std::size_t>(i)] = s;
+    }
   }
 
   // The spare freedom after the last level: min ½‖x‖² under every row held as a hard row.
@@ -709,6 +797,7 @@ struct Solver::Workspace {
       // the most negative (or, under Bland's rule, the smallest row index).
       g.head(n).setZero();
       Index objective_drops = 0;
+      Index objective_rows = 0;
       Index first_objective_drop = -1;
       // Multipliers scale with the level's residual s = max |v_i|·‖a_i‖ over W: below s = 1
       // the test is relative to it (down to s = 1e-9), else absolute. An absolute test alone
@@ -741,6 +830,7 @@ struct Solver::Workspace {
         for (Index i = begin; i < end; ++i) {
           const Row s = status[static_cast<std::size_t>(i)];
           if (!is_objective(s)) continue;
+          ++objective_rows;
           const double v = y[i] - objective_bound(i);
           const double signed_multiplier = s == Row::kObjUpper ? v : (s == Row::kObjLower ? -v : 0.0);
           if (signed_multiplier * row_norm[i] < -dual_tol) {
@@ -760,6 +850,10 @@ struct Solver::Workspace {
         exact_landed = false;
         ++info.iterations;
         note_step(0.0);
+        // A downdate costs about 3 r² flops a row, a rebuild about (|W| + r) r² (Cholesky) to
+        // 2 (|W| + r) r² (Householder): many drops at once (a cold start's first level drops
+        // dozens of the rows violated at x = 0) are cheaper by one rebuild.
+        if (r_valid && !bland && 3 * objective_drops > objective_rows - objective_drops + rr) r_valid = false;
         for (Index i = begin; i < end; ++i) {
           Row& s = status[static_cast<std::size_t>(i)];
           if (s != Row::kObjUpper && s != Row::kObjLower) continue;
@@ -816,7 +910,7 @@ struct Solver::Workspace {
         }
         // A factor whose every direction is seen far above ε (|R_cc| > 1e6 ε) biases the step by
         // less than 1e-12 of its length: the regularized optimum is the exact one already.
-        if (polish_rounds == 0 && !d_stale && objective_has_full_rank()) {
+        if (polish_rounds == 0 && !d_stale && !r_normal && objective_has_full_rank()) {
           level_unique = optimum_unique(strict);
           return Status::kSolved;
         }
@@ -1352,7 +1446,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   for (; level < levels && status == Status::kSolved; ++level) {
     const Index begin = hierarchy.level_begin(level), end = hierarchy.level_end(level);
     // Values of this level's rows at the current x.
-    for (Index i = begin; i < end; ++i) ws.y[i] = ws.row_dot(i, ws.x);
+    ws.y.segment(begin, end - begin).noalias() = hierarchy.A.middleRows(begin, end - begin) * ws.x.head(n);
     if (ws.no_freedom()) {
       // No freedom left: the remaining levels are only evaluated.
       for (Index i = begin; i < end; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
@@ -1372,7 +1466,6 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   }
   for (; level < levels; ++level) {
     for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {
-      ws.y[i] = ws.row_dot(i, ws.x);
       ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
     }
   }
@@ -1397,10 +1490,11 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   result_.violation.resize(m);
   result_.level_violation_sq.resize(levels);
   result_.working_set.resize(static_cast<std::size_t>(m));
+  ws.y.head(m).noalias() = hierarchy.A * ws.x.head(n);
   for (Index j = 0; j < levels; ++j) {
     double sum = 0.0;
     for (Index i = hierarchy.level_begin(j); i < hierarchy.level_end(j); ++i) {
-      const double yi = ws.row_dot(i, ws.x);
+      const double yi = ws.y[i];
       const double v = yi - std::clamp(yi, hierarchy.lower[i], hierarchy.upper[i]);
       result_.violation[i] = v;
       sum += v * v;
