@@ -480,7 +480,9 @@ struct Solver::Workspace {
     } else {
       M.topLeftCorner(dense, rr).noalias() = gathered.topRows(dense).leftCols(n) * Q.block(0, k, n, rr);
     }
-    if (cholesky_r(rows, rr)) return;
+    // With fewer rows than free directions, A_W Z is rank deficient: the Gram matrix is held
+    // up by ε² alone and cholesky_r would fail its conditioning test.
+    if (rows >= rr && cholesky_r(rows, rr)) return;
     M.block(rows, 0, rr, rr + 1).setZero();
     M.block(rows, 0, rr, rr).diagonal().setConstant(eps);
     householder_r(rows + rr, rr);
