@@ -1193,9 +1193,9 @@ struct Solver::Workspace {
 
   // Holds the level's rows at their optimum for the levels below (formulation §4): rows with a
   // nonzero violation (and equality rows) become hard equalities at their current value; rows
-  // active at a bound with zero violation become hard inequalities held at that value; the
-  // others stay inequalities.
-  void freeze_level(Index begin, Index end) {
+  // active at a bound with zero violation become inequalities held at that value (inactive on
+  // a cold start, active hard rows on a warm one, see below); the others stay inequalities.
+  void freeze_level(Index begin, Index end, bool warm) {
     r_valid = false;
     for (Index i = begin; i < end; ++i) {
       Row& s = status[static_cast<std::size_t>(i)];
@@ -1215,10 +1215,18 @@ struct Solver::Workspace {
           }
         } else {
           // Satisfied, at its bound: an inequality for the levels below, held where it is.
-          // It stays inactive; the ratio test brings it back if a lower level pushes on it.
+          // Cold, it becomes inactive and the ratio test brings it back if a lower level
+          // pushes on it: the rows a first level ends on are where its search happened to
+          // stop (kept active, Hierarchy 1's objective level had to drop them one per
+          // iteration: 42 -> 72 iterations). Warm-started, they are mostly the guessed active
+          // rows, which the levels below need: they stay active (hard), and are dropped by the
+          // multiplier test if a lower level does not want them (warm_sample iterations:
+          // H1 5 -> 3, H2 9 -> 6, H3 13 -> 7; doc/solver.md).
           lo[i] = std::min(lo[i], y[i]);
           up[i] = std::max(up[i], y[i]);
+          const Row held = s == Row::kObjUpper ? Row::kHardUpper : Row::kHardLower;
           s = Row::kInactive;
+          if (warm && hard_add(i, false)) s = held;
         }
       } else if (s == Row::kInactive) {
         lo[i] = std::min(lo[i], y[i]);
@@ -1464,7 +1472,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       ++level;
       break;
     }
-    ws.freeze_level(begin, end);
+    ws.freeze_level(begin, end, !guess.empty());
   }
   for (; level < levels; ++level) {
     for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {
