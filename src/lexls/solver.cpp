@@ -436,10 +436,17 @@ struct Solver::Workspace {
   }
 
   // ------------------------------------------------------------------ level objective factor
-  // R, d from scratch for the rows of W in [begin, end). With few rows: R = εI, d = 0 and each
-  // row [a_i Z | bound − y_i] folded in by Givens rotations (≈ 6 r² flops a row). With many:
-  // the block [A_W Z | b_W − y_W; εI | 0] is formed by one matrix product and triangularized
-  // by Householder reflections (≈ 2 (|W| + r) r² flops).
+  // R, d from scratch for the rows of W in [begin, end). The rows are gathered and projected
+  // by one matrix product, M = [A_W Z | b_W − y_W], then factored by the cheapest method that
+  // is safe for them:
+  // - the normal equations (cholesky_r, ≈ |W| r² + r³/3 flops), when |W| ≥ r and the factor
+  //   is well conditioned;
+  // - else, for |W| ≤ 2r, R = εI and the rows folded in by Givens rotations (≈ 3 r² flops a
+  //   row, less for rows with zeros: a cold start's rows of A itself are often sparse);
+  // - else Householder reflections of [M; εI | 0] (≈ 2 (|W| + r) r² flops).
+  // Measured on the MPC sequence (doc/benchmarks.md §1.6): folding up to 2r rows instead of
+  // r/2 took cold Hierarchy 1 from 379 to 341 µs, Hierarchy 2 from 514 to 471 µs and
+  // Hierarchy 1's warm_sample from 100 to 87 µs.
   void rebuild_r(Index begin, Index end) {
     const Index rr = r();
     Index rows = 0;
@@ -448,15 +455,6 @@ struct Solver::Workspace {
     r_normal = false;
     d_stale = false;
     ++info.refactorizations;
-    if (2 * rows <= rr) {
-      R.topLeftCorner(rr, rr).setZero();
-      R.diagonal().head(rr).setConstant(eps);
-      d.head(rr).setZero();
-      for (Index i = begin; i < end; ++i) {
-        if (is_objective(status[static_cast<std::size_t>(i)])) r_add_row(i);
-      }
-      return;
-    }
     // Gather the objective rows, then M = [A_W | b − y] (Q_Z) in one product. Single-variable
     // rows (c e_j) need no product: their row of A_W Q_Z is c Q(j, Z); they go below the
     // others (the factor does not depend on the order of the rows).
@@ -483,9 +481,36 @@ struct Solver::Workspace {
     // With fewer rows than free directions, A_W Z is rank deficient: the Gram matrix is held
     // up by ε² alone and cholesky_r would fail its conditioning test.
     if (rows >= rr && cholesky_r(rows, rr)) return;
+    if (rows <= 2 * rr) {
+      fold_rows_into_r(rows, rr);
+      return;
+    }
     M.block(rows, 0, rr, rr + 1).setZero();
     M.block(rows, 0, rr, rr).diagonal().setConstant(eps);
     householder_r(rows + rr, rr);
+  }
+
+  // R = εI, d = 0, then each row [M(j, 0:cols) | M(j, cols)] folded in by Givens rotations
+  // (zero entries cost nothing).
+  void fold_rows_into_r(Index rows, Index cols) {
+    R.topLeftCorner(cols, cols).setZero();
+    R.diagonal().head(cols).setConstant(eps);
+    d.head(cols).setZero();
+    for (Index j = 0; j < rows; ++j) {
+      auto u = w.head(cols);
+      u = M.row(j).head(cols).transpose();
+      double rhs = M(j, cols);
+      for (Index c = 0; c < cols; ++c) {
+        if (u[c] == 0.0) continue;
+        double rho = 0.0;
+        const Givens gv = Givens::zeroing(R(c, c), u[c], &rho);
+        R(c, c) = rho;
+        u[c] = 0.0;
+        for (Index col = c + 1; col < cols; ++col) gv.apply(R(c, col), u[col]);
+        gv.apply(d[c], rhs);
+      }
+      ++info.factorization_updates;
+    }
   }
 
   // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
