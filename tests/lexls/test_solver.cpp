@@ -5,6 +5,8 @@
 // Tolerances are explained in doc/solver-testing.md.
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -172,6 +174,60 @@ TEST(LexlsSolver, UniqueOptimumEndsTheSolveAndOnlyThen) {
     EXPECT_EQ(contract_errors(h, res), "");
     for (Index k = 0; k < c.n; ++k) EXPECT_NEAR(res.x[k], c.x[static_cast<std::size_t>(k)], 1e-12) << "x[" << k << "]";
     EXPECT_EQ(res.info.levels_with_freedom, c.levels_solved);
+  }
+}
+
+// The level's factor is rebuilt by one of three methods (doc/solver.md, "Factorization
+// updates"): normal equations when |W| ≥ r and the factor is well conditioned (then refined
+// once from the true residual), Givens folding for |W| ≤ 2r, Householder otherwise. Each case
+// below is built to take one of them on its objective level (level 1, below one equality that
+// leaves r = n − 1), and x is checked against the constrained least-squares point computed
+// independently: x = x₀ + N z, N an orthonormal basis of the equality's null space and z the
+// column-pivoted QR solution of min ‖A N z − (b − A x₀)‖.
+TEST(LexlsSolver, RebuildMethodsGiveTheConstrainedLeastSquaresPoint) {
+  struct Case {
+    const char* name;
+    Index rows;
+    double weak_scale;  // columns 0..2 of the objective rows scaled by this (conditioning)
+    double tolerance;   // on ‖x − x*‖ / ‖x*‖
+  };
+  const Index n = 12;
+  const std::vector<Case> cases = {
+      {"normal equations (60 rows, well conditioned)", 60, 1.0, 1e-12},
+      {"Householder (60 rows, condition ~1e6: the normal equations are refused)", 60, 1e-6, 1e-8},
+      {"Givens folding (16 rows, condition ~1e6)", 16, 1e-6, 1e-8},
+      {"normal equations at the edge (12 rows = r + 1)", 12, 1.0, 1e-12},
+  };
+  Random rng(derive_seed(2005, 0));
+  Solver solver;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Hierarchy h(n, std::vector<Index>{1, c.rows});
+    Vector e(n);
+    for (Index j = 0; j < n; ++j) e[j] = rng.normal();
+    h.set_row(0, e, 0.5, 0.5);  // e·x = 0.5
+    Matrix a(c.rows, n);
+    Vector b(c.rows);
+    for (Index i = 0; i < c.rows; ++i) {
+      for (Index j = 0; j < n; ++j) a(i, j) = rng.normal() * (j < 3 ? c.weak_scale : 1.0);
+      b[i] = rng.normal();
+      h.set_row(1 + i, a.row(i).transpose(), b[i], b[i]);
+    }
+    // Independent reference.
+    const Vector x0 = e * (0.5 / e.squaredNorm());
+    Eigen::HouseholderQR<Matrix> qr_e(e);
+    const Matrix basis = qr_e.householderQ() * Matrix::Identity(n, n);
+    const Matrix null_basis = basis.rightCols(n - 1);
+    const Vector z = (a * null_basis).colPivHouseholderQr().solve(b - a * x0);
+    const Vector expected = x0 + null_basis * z;
+
+    const Result& res = solver.solve(h);
+    EXPECT_EQ(contract_errors(h, res), "");
+    ASSERT_EQ(res.info.status, Status::kSolved);
+    EXPECT_LT((res.x - expected).norm() / expected.norm(), c.tolerance)
+        << "x = " << res.x.transpose() << "\nexpected " << expected.transpose();
+    // The equality holds to rounding relative to the size of x (the weak columns make x large).
+    EXPECT_NEAR(res.x.dot(e), 0.5, 1e-12 * std::max(1.0, e.norm() * res.x.norm()));
   }
 }
 
