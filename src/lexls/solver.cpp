@@ -1455,14 +1455,21 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.Q.topLeftCorner(n, n).setIdentity();
   ws.q_identity = true;
 
-  // Per-row data: norms, single-variable rows, effective bounds.
-  // (Whole-row expressions, vectorized: this pass touches all of A.)
+  // Per-row data: norms (vectorized), single-variable rows (a scan that stops at a row's second
+  // nonzero, which dense rows reach within a few entries), effective bounds.
   for (Index i = 0; i < m; ++i) {
     const auto row = hierarchy.A.row(i);
-    const Index nonzeros = (row.array() != 0.0).count();
     ws.row_norm[i] = row.norm();
+    const double* entries = row.data();
     Index var = -1;
-    if (nonzeros == 1) (row.array() != 0.0).cast<int>().maxCoeff(&var);
+    for (Index c = 0; c < n; ++c) {
+      if (entries[c] == 0.0) continue;
+      if (var >= 0) {
+        var = -1;  // a second nonzero: not a single-variable row
+        break;
+      }
+      var = c;
+    }
     ws.simple_var[static_cast<std::size_t>(i)] = var;
     ws.simple_coef[i] = var >= 0 ? hierarchy.A(i, var) : 0.0;
     ws.status[static_cast<std::size_t>(i)] = Row::kPending;
