@@ -16,8 +16,9 @@
 // inequalities (v = 0); rows of levels above are hard (equalities where their optimal
 // violation is nonzero, inequalities otherwise). A blocking row of level j enters W; a
 // blocking row of a level above enters the hard set. Multipliers: a W row's is its own
-// violation v_i, a hard row's comes from T. Factors are updated by Givens rotations when a row
-// enters; they are rebuilt when one leaves.
+// violation v_i, a hard row's comes from T. Factors are updated as rows enter and leave
+// (Givens rotations, a LINPACK downdate, a semi-normal column append) and rebuilt only at a
+// level's start, after many rows leave at once, or when an update would lose accuracy.
 
 #include "crowdwalk/lexls/solver.hpp"
 
@@ -444,7 +445,7 @@ struct Solver::Workspace {
   // - else, for |W| ≤ 2r, R = εI and the rows folded in by Givens rotations (≈ 3 r² flops a
   //   row, less for rows with zeros: a cold start's rows of A itself are often sparse);
   // - else Householder reflections of [M; εI | 0] (≈ 2 (|W| + r) r² flops).
-  // Measured on the MPC sequence (doc/benchmarks.md §1.6): folding up to 2r rows instead of
+  // Measured on the MPC sequence (doc/benchmarks.md §1.4d): folding up to 2r rows instead of
   // r/2 took cold Hierarchy 1 from 379 to 341 µs, Hierarchy 2 from 514 to 471 µs and
   // Hierarchy 1's warm_sample from 100 to 87 µs.
   void rebuild_r(Index begin, Index end) {
@@ -518,9 +519,10 @@ struct Solver::Workspace {
   // About rows·r² + r³/3 flops against Householder's 2 (rows + r) r², and a symmetric rank
   // update that runs at matrix-product speed. Accepted only when R is well conditioned
   // (diagonal ratio above kNormalConditioning, so that the squared condition number costs at
-  // most ~1e-8 relative); otherwise false, and the caller triangularizes M by Householder
-  // reflections. A factor from here is marked r_normal: the level's optimum is then refined
-  // once from the true residual before it is accepted (iterative refinement, see iterate).
+  // most ~1e-8 relative); otherwise false, and the caller folds M's rows by Givens rotations
+  // or triangularizes it by Householder reflections. A factor from here is marked r_normal:
+  // the level's optimum is then refined once from the true residual before it is accepted
+  // (iterative refinement, see iterate).
   bool cholesky_r(Index rows, Index cols) {
     auto gram = R.topLeftCorner(cols, cols);
     gram.triangularView<Eigen::Lower>().setZero();
@@ -683,14 +685,12 @@ struct Solver::Workspace {
     level_unique = false;
     level_begin_ = begin;
     level_end_ = end;
-    // The active inequalities of the level above stay; those this level does not want leave
-    // through the multiplier test (a cheap update of R), which costs fewer iterations than
-    // letting all go and finding them again.
     // A level that every row satisfies at x (within the feasibility tolerance, equalities
     // included) is solved where it stands: its optimum is zero. Its equality rows still become
-    // hard for the levels below (freeze_level), and rows the warm-start guess marks active are
-    // pinned by the next level's guided step. This is the usual case of a warm start's first
-    // levels; they used to enter W and cost a factorization and a step each.
+    // hard for the levels below (freeze_level); rows the warm-start guess marks active join the
+    // hard set at once where x holds them at their bound (activate_guessed_rows), the others
+    // are pinned by the next level's guided step. This is the usual case of a warm start's
+    // first levels; they used to enter W and cost a factorization and a step each.
     bool any_violated = false;
     for (Index i = begin; i < end && !any_violated; ++i) {
       const double tol = feas_tol(i);
@@ -703,6 +703,9 @@ struct Solver::Workspace {
       if (!guess.empty()) activate_guessed_rows(begin, end, guess);
       return Status::kSolved;
     }
+    // The active inequalities of the level above stay; those this level does not want leave
+    // through the multiplier test (a cheap update of R), which costs fewer iterations than
+    // letting all go and finding them again.
     bool any_objective = false;
     double level_scale = 0.0;
     for (Index i = begin; i < end; ++i) {
