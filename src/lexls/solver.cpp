@@ -122,6 +122,7 @@ struct Solver::Workspace {
   bool exact_landed = false;       // the last exact step went all the way: x is the optimum
   bool exact_full_rank = false;    // the last exact step's factor had full rank (see exact_step)
   bool level_unique = false;       // the level just solved has a unique optimum (see optimum_unique)
+  bool warm_started = false;       // the solve has a working-set guess (see the hard drops in iterate)
   static constexpr Index kPolishRounds = 3;
   static constexpr double kFreezeEqualityFactor = 1e4;  // see freeze_level
   static constexpr double kDualScaleFloor = 1e-9;       // see iterate
@@ -130,6 +131,7 @@ struct Solver::Workspace {
   static constexpr double kUniqueMargin = 1e3;          // see optimum_unique
   static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
   static constexpr double kNormalConditioning = 1e-4;   // see cholesky_r
+  static constexpr double kBulkDropFraction = 0.5;      // see iterate (hard drops, warm)
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
@@ -906,6 +908,7 @@ struct Solver::Workspace {
       }
       Index drop = -1;
       Index drop_position = -1;
+      double worst_multiplier = 0.0;  // the most negative scaled hard multiplier
       if (k > 0) {
         // T μ = −Yᵀ g.
         mu.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * g.head(n);
@@ -927,6 +930,7 @@ struct Solver::Workspace {
             drop_position = c;
           }
         }
+        worst_multiplier = worst;
       }
       if (drop < 0) {
         // Optimal on this active set, up to the regularization of the steps (ε biases them, and
@@ -960,8 +964,31 @@ struct Solver::Workspace {
       }
       ++info.iterations;
       note_step(0.0);
-      hard_remove(drop_position);
-      status[static_cast<std::size_t>(drop)] = Row::kInactive;
+      if (warm_started && !bland) {
+        // Warm-started, the hard inequalities are mostly the guess's (kept at a level's end or
+        // pinned), and a wrong guess makes several of them wrong at once: every one whose
+        // multiplier is at least half as negative as the worst leaves together with it (last
+        // position first: positions shift). Optimality is still decided by the multiplier
+        // test, which the solve must pass to end; a dropped row that was needed blocks again.
+        // Measured (doc/solver.md): bench_lexls warm_sample iterations summed over the
+        // sequence H1 505 → 399, H2 739 → 568, H3 726 → 560. Cold solves keep the single
+        // drop: the same rule there cost the random family 3711 → 4730 iterations.
+        const double cut = std::min(-dual_tol, kBulkDropFraction * worst_multiplier);
+        for (Index c = k - 1; c >= 0; --c) {
+          const Index row = active_row[static_cast<std::size_t>(c)];
+          const Row st = status[static_cast<std::size_t>(row)];
+          double scaled = 0.0;
+          if (st == Row::kHardUpper) scaled = mu[c] * row_norm[row];
+          else if (st == Row::kHardLower) scaled = -mu[c] * row_norm[row];
+          else continue;
+          if (c != drop_position && !(scaled < cut)) continue;
+          hard_remove(c);
+          status[static_cast<std::size_t>(row)] = Row::kInactive;
+        }
+      } else {
+        hard_remove(drop_position);
+        status[static_cast<std::size_t>(drop)] = Row::kInactive;
+      }
       exact_landed = false;
     }
   }
@@ -1448,6 +1475,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.m = m;
   ws.levels = levels;
   ws.info = Info{};
+  ws.warm_started = !guess.empty();
   ws.iteration_limit = settings_.iteration_limit_per_row * (m + n) + 10;
   ws.degenerate_run = 0;
   ws.bland = false;
