@@ -122,7 +122,7 @@ struct Solver::Workspace {
   bool exact_landed = false;       // the last exact step went all the way: x is the optimum
   bool exact_full_rank = false;    // the last exact step's factor had full rank (see exact_step)
   bool level_unique = false;       // the level just solved has a unique optimum (see optimum_unique)
-  bool warm_started = false;       // the solve has a working-set guess (see the hard drops in iterate)
+  bool warm_started = false;       // the solve has a working-set guess (see freeze_level, the hard drops in iterate)
   static constexpr Index kPolishRounds = 3;
   static constexpr double kFreezeEqualityFactor = 1e4;  // see freeze_level
   static constexpr double kDualScaleFloor = 1e-9;       // see iterate
@@ -500,20 +500,25 @@ struct Solver::Workspace {
     R.diagonal().head(cols).setConstant(eps);
     d.head(cols).setZero();
     for (Index j = 0; j < rows; ++j) {
-      auto u = w.head(cols);
-      u = M.row(j).head(cols).transpose();
-      double rhs = M(j, cols);
-      for (Index c = 0; c < cols; ++c) {
-        if (u[c] == 0.0) continue;
-        double rho = 0.0;
-        const Givens gv = Givens::zeroing(R(c, c), u[c], &rho);
-        R(c, c) = rho;
-        u[c] = 0.0;
-        for (Index col = c + 1; col < cols; ++col) gv.apply(R(c, col), u[col]);
-        gv.apply(d[c], rhs);
-      }
-      ++info.factorization_updates;
+      w.head(cols) = M.row(j).head(cols).transpose();
+      fold_row(0, cols, M(j, cols));
     }
+  }
+
+  // Folds the row [w(offset : offset + size) | rhs] into R (size × size) and d by Givens
+  // rotations (zero entries cost nothing); w's segment is overwritten.
+  void fold_row(Index offset, Index size, double rhs) {
+    auto u = w.segment(offset, size);
+    for (Index c = 0; c < size; ++c) {
+      if (u[c] == 0.0) continue;
+      double rho = 0.0;
+      const Givens gv = Givens::zeroing(R(c, c), u[c], &rho);
+      R(c, c) = rho;
+      u[c] = 0.0;
+      for (Index col = c + 1; col < size; ++col) gv.apply(R(c, col), u[col]);
+      gv.apply(d[c], rhs);
+    }
+    ++info.factorization_updates;
   }
 
   // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
@@ -659,20 +664,8 @@ struct Solver::Workspace {
 
   // Adds objective row i of the current level to R, d (Givens), row = [a_i Z | bound − y_i].
   void r_add_row(Index i) {
-    const Index rr = r();
     project_row(i);
-    auto u = w.segment(k, rr);
-    double rhs = objective_bound(i) - y[i];
-    for (Index c = 0; c < rr; ++c) {
-      if (u[c] == 0.0) continue;
-      double rho = 0.0;
-      const Givens gv = Givens::zeroing(R(c, c), u[c], &rho);
-      R(c, c) = rho;
-      u[c] = 0.0;
-      for (Index col = c + 1; col < rr; ++col) gv.apply(R(c, col), u[col]);
-      gv.apply(d[c], rhs);
-    }
-    ++info.factorization_updates;
+    fold_row(k, r(), objective_bound(i) - y[i]);
   }
 
   // ------------------------------------------------------------------ one level
@@ -917,11 +910,8 @@ struct Solver::Workspace {
         double worst = -dual_tol;
         for (Index c = 0; c < k; ++c) {
           const Index row = active_row[static_cast<std::size_t>(c)];
-          const Row s = status[static_cast<std::size_t>(row)];
           double scaled = 0.0;
-          if (s == Row::kHardUpper) scaled = mu[c] * row_norm[row];
-          else if (s == Row::kHardLower) scaled = -mu[c] * row_norm[row];
-          else continue;
+          if (!hard_inequality_multiplier(c, &scaled)) continue;
           if (!(scaled > kStrictFactor * dual_tol)) strict = false;
           if (scaled >= -dual_tol) continue;
           if (bland ? (drop < 0 || row < drop) : scaled < worst) {
@@ -976,11 +966,8 @@ struct Solver::Workspace {
         const double cut = std::min(-dual_tol, kBulkDropFraction * worst_multiplier);
         for (Index c = k - 1; c >= 0; --c) {
           const Index row = active_row[static_cast<std::size_t>(c)];
-          const Row st = status[static_cast<std::size_t>(row)];
           double scaled = 0.0;
-          if (st == Row::kHardUpper) scaled = mu[c] * row_norm[row];
-          else if (st == Row::kHardLower) scaled = -mu[c] * row_norm[row];
-          else continue;
+          if (!hard_inequality_multiplier(c, &scaled)) continue;
           if (c != drop_position && !(scaled < cut)) continue;
           hard_remove(c);
           status[static_cast<std::size_t>(row)] = Row::kInactive;
@@ -991,6 +978,22 @@ struct Solver::Workspace {
       }
       exact_landed = false;
     }
+  }
+
+  // The multiplier of the active hard row in position c, from mu (T μ = −Yᵀ g), signed so that
+  // a negative value is the wrong sign and scaled by the row's norm; false (and *scaled
+  // untouched) for equalities, which have no sign to check.
+  [[nodiscard]] bool hard_inequality_multiplier(Index c, double* scaled) const {
+    const Index row = active_row[static_cast<std::size_t>(c)];
+    const Row s = status[static_cast<std::size_t>(row)];
+    if (s == Row::kHardUpper) {
+      *scaled = mu[c] * row_norm[row];
+    } else if (s == Row::kHardLower) {
+      *scaled = -mu[c] * row_norm[row];
+    } else {
+      return false;
+    }
+    return true;
   }
 
   // Warm start: steps toward the optimum of the level on the guessed working set. Rows of the
@@ -1250,7 +1253,7 @@ struct Solver::Workspace {
   // nonzero violation (and equality rows) become hard equalities at their current value; rows
   // active at a bound with zero violation become inequalities held at that value (inactive on
   // a cold start, active hard rows on a warm one, see below); the others stay inequalities.
-  void freeze_level(Index begin, Index end, bool warm) {
+  void freeze_level(Index begin, Index end) {
     r_valid = false;
     for (Index i = begin; i < end; ++i) {
       Row& s = status[static_cast<std::size_t>(i)];
@@ -1281,7 +1284,7 @@ struct Solver::Workspace {
           up[i] = std::max(up[i], y[i]);
           const Row held = s == Row::kObjUpper ? Row::kHardUpper : Row::kHardLower;
           s = Row::kInactive;
-          if (warm && hard_add(i, false)) s = held;
+          if (warm_started && hard_add(i, false)) s = held;
         }
       } else if (s == Row::kInactive) {
         lo[i] = std::min(lo[i], y[i]);
@@ -1535,7 +1538,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       ++level;
       break;
     }
-    ws.freeze_level(begin, end, !guess.empty());
+    ws.freeze_level(begin, end);
   }
   for (; level < levels; ++level) {
     for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {
