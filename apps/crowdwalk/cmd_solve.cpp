@@ -149,6 +149,7 @@ void run_solve(const SolveOptions& options) {
     j["iterations"] = info.iterations;
     j["factorization_updates"] = info.factorization_updates;
     j["refactorizations"] = info.refactorizations;
+    j["method"] = info.dual_path ? "dual" : (info.dual_abandoned ? "level_by_level_after_dual" : "level_by_level");
     j["solve_time_us"] = info.solve_time_us;
     j["level_violation_sq"] = to_std(result.level_violation_sq);
     j["x"] = to_std(result.x);
@@ -173,6 +174,9 @@ void run_solve(const SolveOptions& options) {
   std::printf("problem:     %td variables, %td rows, %td levels\n", n, h.num_rows(), h.num_levels());
   std::printf("start:       %s\n", options.use_guess ? "warm (from the file's guess)" : "cold");
   std::printf("status:      %s\n", std::string(lexls::to_string(info.status)).c_str());
+  std::printf("method:      %s\n", info.dual_path ? "dual path (one QP for the last level under every row above)"
+                                     : info.dual_abandoned ? "level by level (the dual path was tried and abandoned)"
+                                                           : "level by level");
   std::printf("iterations:  %td (%td factorization updates, %td refactorizations)\n", info.iterations,
               info.factorization_updates, info.refactorizations);
   std::printf("solve time:  %.1f us\n", info.solve_time_us);

@@ -75,6 +75,28 @@ struct Givens {
   }
 };
 
+// In-place Cholesky factorization G = L Lᵀ of the lower triangle of g (size × size), left
+// looking by columns (contiguous axpys; zero entries of L skipped, which matters for the
+// banded Gram matrices of a controller's tracking rows). Eigen's LLT runs its blocked variant
+// from size 32 on, with blocks of 8 at size 40: measured 3× slower here. False when a pivot is
+// not positive.
+template <class Block>
+bool cholesky_lower(Block& g, Index size) {
+  for (Index j = 0; j < size; ++j) {
+    auto col = g.col(j).segment(j, size - j);
+    for (Index p = 0; p < j; ++p) {
+      const double ljp = g(j, p);
+      if (ljp != 0.0) col -= ljp * g.col(p).segment(j, size - j);
+    }
+    const double pivot = col[0];
+    if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
+    const double diag = std::sqrt(pivot);
+    col[0] = diag;
+    col.tail(size - j - 1) /= diag;
+  }
+  return true;
+}
+
 }  // namespace
 
 struct Solver::Workspace {
@@ -107,6 +129,8 @@ struct Solver::Workspace {
   // ---- level objective factorization
   Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
   Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
+  Vector dual_c, dual_lambda, dual_r;  // (n) each, the dual path's c = A_Pᵀ b_P, multipliers
+                                       // (one per column of T) and dual step direction
   bool r_valid = false;
   bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
   bool skip_least_norm = false;
@@ -178,6 +202,9 @@ struct Solver::Workspace {
     w.resize(cap_n);
     g.resize(cap_n);
     mu.resize(cap_n);
+    dual_c.resize(cap_n);
+    dual_lambda.resize(cap_n);
+    dual_r.resize(cap_n);
   }
 
   [[nodiscard]] Index r() const { return n - k; }
@@ -236,10 +263,17 @@ struct Solver::Workspace {
   // dependent on the rows already active. With update_r, R and d are carried along.
   bool hard_add(Index i, bool update_r) {
     project_row(i);
+    return hard_add_projected(i, update_r, row_norm[i]);
+  }
+
+  // hard_add with w = Qᵀ a already computed (a is row i, or a multiple of it; the dual path
+  // passes its signed normal). The row is dependent when w's free part is below
+  // rank_tolerance × scale.
+  bool hard_add_projected(Index i, bool update_r, double scale) {
     const Index rr = r();
     if (rr == 0) return false;
     const double free_norm = w.segment(k, rr).norm();
-    if (!(free_norm > settings->rank_tolerance * std::max(row_norm[i], 1e-300))) return false;
+    if (!(free_norm > settings->rank_tolerance * std::max(scale, 1e-300))) return false;
     q_identity = false;
     // Rotate the free part of w into its first entry (column k of Q), bottom up.
     for (Index c = n - 1; c > k; --c) {
@@ -1357,6 +1391,378 @@ struct Solver::Workspace {
     }
   }
 
+  // ------------------------------------------------------------------ the dual path
+  // (doc/solver.md, "The dual path".) When the last level P is all equalities with a positive
+  // definite Gram matrix G = A_Pᵀ A_P (the controller's hierarchies end with tracking plus a
+  // regularization of every variable) and the levels above it are all satisfiable, the
+  // lexicographic optimum is the solution of one convex QP,
+  //   min ½‖A_P x − b_P‖²  s.t.  lower_i ≤ a_i·x ≤ upper_i for every row i above level P,
+  // since a satisfiable level's optimal set is its feasible set within the set above (its
+  // optimal violation is zero). The QP is solved by the dual active-set method of Goldfarb and
+  // Idnani (1983): from the unconstrained minimum, the most violated constraint joins at each
+  // step, active ones leave when their multipliers would turn negative. In the coordinates
+  // u = Lᵀ x (G = L Lᵀ) the objective is a distance, so the only factors are Q (holding
+  // J = L⁻ᵀ Q̂, Q̂ orthogonal) and T (J₁ᵀ N = T, N the signed normals of the active rows),
+  // updated by hard_add_projected and hard_remove as in the primal method; there is no level
+  // factor R to carry. A constraint that cannot join (dependent on the active ones, none of
+  // which can give way) proves the rows above inconsistent: the path is abandoned and the
+  // hierarchy solved level by level. So is any run that ends without passing the final checks.
+
+  // The last level qualifies: all equality rows, at least n of them (the Gram matrix's rank).
+  [[nodiscard]] bool dual_eligible() const {
+    if (levels < 2 || n == 0) return false;
+    const Index begin = h->level_begin(levels - 1);
+    if (m - begin < n) return false;
+    for (Index i = begin; i < m; ++i) {
+      if (lo[i] != up[i]) return false;
+    }
+    return true;
+  }
+
+  // G = A_Pᵀ A_P = L Lᵀ (L in R's lower triangle), dual_c = A_Pᵀ b_P, x = G⁻¹ c (the
+  // unconstrained minimum) and Q = J = L⁻ᵀ. Single-variable rows add to G's diagonal only.
+  // False when G is not clearly positive definite (L's diagonal ratio at most
+  // kNormalConditioning, as for cholesky_r: the squared condition number then costs at most
+  // ~1e-8 relative, which dual_refine removes).
+  bool dual_factor(Index begin) {
+    auto gram = R.topLeftCorner(n, n);
+    gram.triangularView<Eigen::Lower>().setZero();
+    dual_c.head(n).setZero();
+    // Rows with few nonzeros (a controller's tracking rows are banded) are accumulated entry
+    // by entry, Σ nnz² / 2 multiply-adds; the others by one symmetric rank update. The row's
+    // nonzeros go to pivot (indices) and basic_z (values), scratch here.
+    Index dense = 0;
+    for (Index i = begin; i < m; ++i) {
+      const Index sv = simple_var[static_cast<std::size_t>(i)];
+      const double b = lo[i];
+      if (sv >= 0) {
+        gram(sv, sv) += simple_coef[i] * simple_coef[i];
+        dual_c[sv] += simple_coef[i] * b;
+        continue;
+      }
+      const double* a = h->A.row(i).data();  // row-major: contiguous
+      Index count = 0;
+      for (Index c = 0; c < n; ++c) {
+        const double v = a[c];
+        if (v == 0.0) continue;
+        pivot[static_cast<std::size_t>(count)] = c;
+        basic_z[count] = v;
+        ++count;
+      }
+      if (4 * count > n) {
+        gathered.row(dense).head(n) = h->A.row(i);
+        dy[dense] = b;
+        ++dense;
+        continue;
+      }
+      for (Index p = 0; p < count; ++p) {
+        const Index cp = pivot[static_cast<std::size_t>(p)];
+        const double vp = basic_z[p];
+        dual_c[cp] += vp * b;
+        for (Index q = p; q < count; ++q) gram(pivot[static_cast<std::size_t>(q)], cp) += basic_z[q] * vp;
+      }
+    }
+    if (dense > 0) {
+      const auto rows = gathered.topRows(dense).leftCols(n);
+      gram.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
+      dual_c.head(n).noalias() += rows.transpose() * dy.head(dense);
+    }
+    ++info.refactorizations;
+    if (!cholesky_lower(gram, n)) return false;
+    const auto diag = gram.diagonal().cwiseAbs();
+    if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
+    const auto lower = gram.triangularView<Eigen::Lower>();
+    x.head(n) = dual_c.head(n);
+    lower.solveInPlace(x.head(n));
+    lower.transpose().solveInPlace(x.head(n));
+    // J = L⁻ᵀ column by column: Lᵀ j = e_c by back substitution, j upper triangular; each
+    // entry a dot product with a column of L (contiguous).
+    auto j = Q.topLeftCorner(n, n);
+    j.setZero();
+    for (Index c = 0; c < n; ++c) {
+      auto col = j.col(c);
+      col[c] = 1.0 / gram(c, c);
+      for (Index p = c - 1; p >= 0; --p) {
+        col[p] = -gram.col(p).segment(p + 1, c - p).dot(col.segment(p + 1, c - p)) / gram(p, p);
+      }
+    }
+    q_identity = false;
+    k = 0;
+    return true;
+  }
+
+  // The dual active-set method on the QP above. True when x is its solution and passed
+  // dual_refine's checks; false when the path is abandoned (the caller restarts).
+  bool dual_solve(std::span<const RowState> guess) {
+    const Index top_end = h->level_begin(levels - 1);  // rows [0, top_end) are the constraints
+    if (!dual_factor(top_end)) return false;
+    for (Index i = 0; i < top_end; ++i) status[static_cast<std::size_t>(i)] = Row::kInactive;
+    for (Index i = top_end; i < m; ++i) status[static_cast<std::size_t>(i)] = Row::kObjEquality;
+    // Equality rows first: with no inequality active yet, they join by full steps.
+    for (Index i = 0; i < top_end; ++i) {
+      if (lo[i] != up[i]) continue;
+      if (!dual_add_equality(i, lo[i])) return false;
+    }
+    if (!guess.empty() && !dual_seed(top_end, guess)) return false;
+    for (;;) {
+      if (info.iterations >= iteration_limit) return false;
+      // The most violated inactive row, by distance (violation / ‖a_i‖), from a fresh A x.
+      y.head(top_end).noalias() = h->A.topRows(top_end) * x.head(n);
+      Index p = -1;
+      bool upper = false;
+      double worst = 0.0;
+      for (Index i = 0; i < top_end; ++i) {
+        if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+        const double below = lo[i] - y[i], above = y[i] - up[i];
+        const double v = std::max(below, above);
+        if (!(v > feas_tol(i))) continue;
+        if (!(row_norm[i] > 0.0)) return false;  // a zero row whose bounds exclude 0
+        const double distance = v / row_norm[i];
+        if (distance > worst) {
+          worst = distance;
+          p = i;
+          upper = above > below;
+        }
+      }
+      if (p < 0) break;
+      if (!dual_add(p, upper ? -1.0 : 1.0, upper ? -up[p] : lo[p])) return false;
+    }
+    return dual_refine(top_end);
+  }
+
+  // Row i joins the active set, w = Jᵀ n (its signed normal) in w: one Householder reflection
+  // of J's free columns maps w's free part onto its first entry (4 n r flops, against 6 n r for
+  // hard_add_projected's Givens sweep: the dual path has no level factor R whose structure
+  // would need the rotations one at a time). False when n is dependent on the active rows
+  // (free part below rank_tolerance × scale).
+  bool dual_append(Index i, double scale) {
+    const Index rr = r();
+    if (rr == 0) return false;
+    const auto w2 = w.segment(k, rr);
+    const double norm = w2.norm();
+    if (!(norm > settings->rank_tolerance * std::max(scale, 1e-300))) return false;
+    const double alpha = w2[0] > 0.0 ? -norm : norm;
+    auto v = house.head(rr);
+    v = w2;
+    v[0] -= alpha;
+    const double v_sq = v.squaredNorm();
+    auto j2 = Q.block(0, k, n, rr);
+    g.head(n).noalias() = j2 * v;
+    j2.noalias() -= (2.0 / v_sq) * g.head(n) * v.transpose();
+    T.col(k).head(k) = w.head(k);
+    T(k, k) = alpha;
+    active_row[static_cast<std::size_t>(k)] = i;
+    ++k;
+    ++updates_since_refactor;
+    ++info.factorization_updates;
+    r_valid = false;
+    return true;
+  }
+
+  // Warm start: the rows above the last level that the guess marks active join the active
+  // set together (a factorization update each, no step), x goes to the minimum on that set
+  // (dual_point), and active inequalities whose multipliers come out of the wrong sign leave,
+  // the most negative first, x and the multipliers recomputed each time, until all are of the
+  // right sign. That is a valid start for the dual method (x the minimum on an active set whose
+  // multipliers are all ≥ 0); the iterations go on from there, adding what the guess missed.
+  // A right guess costs its rows' updates and one check of the rows.
+  bool dual_seed(Index top_end, std::span<const RowState> guess) {
+    const Index k0 = k;
+    for (Index i = 0; i < top_end && r() > 0; ++i) {
+      if (status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+      const RowState gs = guess[static_cast<std::size_t>(i)];
+      const bool upper = gs == RowState::kUpper;
+      if (!upper && gs != RowState::kLower) continue;
+      if (!std::isfinite(upper ? up[i] : lo[i])) continue;
+      project_row(i);
+      if (upper) w.head(n) *= -1.0;
+      if (dual_append(i, w.head(n).norm())) {
+        status[static_cast<std::size_t>(i)] = upper ? Row::kHardUpper : Row::kHardLower;
+      }
+    }
+    if (k == k0) return true;
+    for (;;) {
+      dual_point();
+      double scale = 0.0;
+      for (Index c = 0; c < k; ++c) {
+        scale = std::max(scale, std::abs(dual_lambda[c]) * row_norm[active_row[static_cast<std::size_t>(c)]]);
+      }
+      double worst = -settings->dual_tolerance * std::clamp(scale, kDualScaleFloor, 1.0);
+      Index drop = -1;
+      for (Index c = 0; c < k; ++c) {
+        const Index row = active_row[static_cast<std::size_t>(c)];
+        const Row st = status[static_cast<std::size_t>(row)];
+        if (st != Row::kHardLower && st != Row::kHardUpper) continue;
+        const double scaled = dual_lambda[c] * row_norm[row];
+        if (scaled < worst) {
+          worst = scaled;
+          drop = c;
+        }
+      }
+      if (drop < 0) return true;
+      if (++info.iterations >= iteration_limit) return false;
+      status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(drop)])] = Row::kInactive;
+      hard_remove(drop);
+    }
+  }
+
+  // x = the minimum of the last level's objective with the active rows held as equalities,
+  // and their multipliers: with b the active rows' signed bounds (n_c·x = b_c),
+  //   x = J₂ J₂ᵀ c + J₁ T⁻ᵀ b,   T λ = T⁻ᵀ b − J₁ᵀ c
+  // (in the coordinates u = Lᵀx: the point of the active set nearest the unconstrained minimum).
+  void dual_point() {
+    for (Index c = 0; c < k; ++c) {
+      const Index row = active_row[static_cast<std::size_t>(c)];
+      mu[c] = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? -up[row] : lo[row];
+    }
+    T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
+    dual_lambda.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * dual_c.head(n);
+    dual_lambda.head(k) = mu.head(k) - dual_lambda.head(k);
+    T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
+    const Index rr = r();
+    z.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * dual_c.head(n);
+    x.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
+    x.head(n).noalias() += Q.leftCols(k).topRows(n) * mu.head(k);
+  }
+
+  // Equality row p joins the active set (before any inequality: nothing can give way, and
+  // its multiplier has no sign): one step along z = J₂ J₂ᵀ a_p to a_p·x = b. A row dependent on
+  // the active ones is implied by them when it holds at x (kImplicitEquality), else the rows
+  // are inconsistent (false).
+  bool dual_add_equality(Index p, double bound) {
+    project_row(p);  // w = Jᵀ a_p
+    const Index rr = r();
+    const double w_norm = w.head(n).norm();
+    const double free_sq = rr > 0 ? w.segment(k, rr).squaredNorm() : 0.0;
+    const double slack = row_dot(p, x) - bound;
+    if (!(std::sqrt(free_sq) > settings->rank_tolerance * std::max(w_norm, 1e-300))) {
+      if (!(std::abs(slack) <= feas_tol(p))) return false;
+      status[static_cast<std::size_t>(p)] = Row::kImplicitEquality;
+      return true;
+    }
+    const double t = -slack / free_sq;
+    dx.head(n).noalias() = Q.block(0, k, n, rr) * w.segment(k, rr);
+    x.head(n) += t * dx.head(n);
+    dual_r.head(k) = w.head(k);
+    T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_r.head(k));
+    dual_lambda.head(k) -= t * dual_r.head(k);
+    ++info.iterations;
+    if (!dual_append(p, w_norm)) return false;
+    status[static_cast<std::size_t>(p)] = Row::kHardEquality;
+    dual_lambda[k - 1] = t;
+    return true;
+  }
+
+  // Inequality row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign ×
+  // the violated bound), the Goldfarb-Idnani way: the primal step z = J₂ J₂ᵀ n raises n·x at
+  // the least cost in the objective, the dual direction r = T⁻¹ J₁ᵀ n says how the active
+  // multipliers pay for it; the step stops where the constraint is met (full step: p joins)
+  // or where an active inequality's multiplier reaches zero (partial step: that one leaves,
+  // and p is tried again). False when p cannot join: dependent on the active rows with none
+  // able to give way, which proves the constraints inconsistent (or the iteration limit).
+  bool dual_add(Index p, double sign, double bound) {
+    double lambda_p = 0.0;
+    for (;;) {
+      if (info.iterations >= iteration_limit) return false;
+      project_row(p);  // w = Jᵀ a_p
+      w.head(n) *= sign;
+      const Index rr = r();
+      const double w_norm = w.head(n).norm();
+      const double free_sq = rr > 0 ? w.segment(k, rr).squaredNorm() : 0.0;
+      const bool dependent = !(std::sqrt(free_sq) > settings->rank_tolerance * std::max(w_norm, 1e-300));
+      const double slack = sign * row_dot(p, x) - bound;  // < 0: not met yet
+      dual_r.head(k) = w.head(k);
+      T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_r.head(k));
+      double t_partial = kInfinity;
+      Index drop = -1;
+      for (Index c = 0; c < k; ++c) {
+        const Row st = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
+        if ((st != Row::kHardLower && st != Row::kHardUpper) || !(dual_r[c] > 0.0)) continue;
+        const double t = std::max(dual_lambda[c], 0.0) / dual_r[c];
+        if (t < t_partial) {
+          t_partial = t;
+          drop = c;
+        }
+      }
+      const double t_full = dependent ? kInfinity : std::max(-slack, 0.0) / free_sq;
+      const double t = std::min(t_partial, t_full);
+      if (!std::isfinite(t)) return false;  // nothing gives way: inconsistent
+      if (!dependent) {
+        dx.head(n).noalias() = Q.block(0, k, n, rr) * w.segment(k, rr);  // z = J₂ J₂ᵀ n
+        x.head(n) += t * dx.head(n);
+      }
+      dual_lambda.head(k) -= t * dual_r.head(k);
+      lambda_p += t;
+      ++info.iterations;
+      if (t_full <= t_partial) {
+        if (!dual_append(p, w_norm)) return false;
+        status[static_cast<std::size_t>(p)] = sign < 0.0 ? Row::kHardUpper : Row::kHardLower;
+        dual_lambda[k - 1] = lambda_p;
+        return true;
+      }
+      const Index row = active_row[static_cast<std::size_t>(drop)];
+      hard_remove(drop);
+      for (Index c = drop; c < k; ++c) dual_lambda[c] = dual_lambda[c + 1];
+      status[static_cast<std::size_t>(row)] = Row::kInactive;
+    }
+  }
+
+  // The signed normal's sign of the active row in position c (+1 for lower bounds and
+  // equalities, −1 for upper bounds) and its bound b_c (n_c·x = b_c on the active set).
+  [[nodiscard]] double dual_sign(Index c) const {
+    return status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])] == Row::kHardUpper ? -1.0 : 1.0;
+  }
+
+  // One step of iterative refinement on the KKT system of the final active set (the factors
+  // come from the normal equations), then the checks that make the answer trusted: every row
+  // above the last level within its bounds (feasibility tolerance) at a fresh A x, and every
+  // active inequality's multiplier, recomputed from x, of the right sign (dual tolerance,
+  // scaled as in iterate). The step: with r₁ = A_Pᵀ(b − A_P x) + N λ and r₂ = b_N − Nᵀx,
+  // Δx = J₁ T⁻ᵀ r₂ + J₂ J₂ᵀ r₁ (the KKT solve in the coordinates u = Lᵀx).
+  bool dual_refine(Index top_end) {
+    const Index count = m - top_end;
+    const auto a_last = h->A.middleRows(top_end, count);
+    dy.segment(top_end, count).noalias() = a_last * x.head(n);
+    dy.segment(top_end, count) -= lo.segment(top_end, count);  // v = A_P x − b
+    g.head(n).noalias() = a_last.transpose() * dy.segment(top_end, count);
+    g.head(n) *= -1.0;
+    for (Index c = 0; c < k; ++c) {
+      const Index row = active_row[static_cast<std::size_t>(c)];
+      const double sgn = dual_sign(c);
+      g.head(n) += (sgn * dual_lambda[c]) * h->A.row(row).transpose();
+      const double bound = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row];
+      mu[c] = sgn * (bound - row_dot(row, x));
+    }
+    T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
+    const Index rr = r();
+    z.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * g.head(n);
+    dx.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
+    dx.head(n).noalias() += Q.leftCols(k).topRows(n) * mu.head(k);
+    x.head(n) += dx.head(n);
+    if (!x.head(n).allFinite()) return false;
+    // Multipliers from x: T λ = J₁ᵀ (G x − c) = J₁ᵀ A_Pᵀ v.
+    dy.segment(top_end, count).noalias() = a_last * x.head(n);
+    dy.segment(top_end, count) -= lo.segment(top_end, count);
+    double dual_scale = 0.0;
+    for (Index i = top_end; i < m; ++i) dual_scale = std::max(dual_scale, std::abs(dy[i]) * row_norm[i]);
+    g.head(n).noalias() = a_last.transpose() * dy.segment(top_end, count);
+    dual_lambda.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * g.head(n);
+    T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
+    const double dual_tol = settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
+    for (Index c = 0; c < k; ++c) {
+      const Index row = active_row[static_cast<std::size_t>(c)];
+      const Row st = status[static_cast<std::size_t>(row)];
+      if (st != Row::kHardLower && st != Row::kHardUpper) continue;
+      if (dual_lambda[c] * row_norm[row] < -dual_tol) return false;
+    }
+    y.head(top_end).noalias() = h->A.topRows(top_end) * x.head(n);
+    for (Index i = 0; i < top_end; ++i) {
+      const double tol = feas_tol(i);
+      if (y[i] < lo[i] - tol || y[i] > up[i] + tol) return false;
+    }
+    return true;
+  }
+
   // ‖v_j‖² of every level at x, from a fresh A x (out: levels entries).
   void level_violations(Vector& out) const {
     for (Index j = 0; j < levels; ++j) {
@@ -1519,6 +1925,31 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
 
   Status status = Status::kSolved;
   Index level = 0;
+  if (settings_.dual_path && ws.dual_eligible()) {
+    if (ws.dual_solve(guess)) {
+      // x is the optimum of every level at once, unique (G is positive definite).
+      ws.info.dual_path = true;
+      ws.info.levels_with_freedom = levels;
+      ws.skip_least_norm = true;
+      level = levels;
+    } else {
+      // Abandoned: back to the start, level by level, with the iterations spent counted but
+      // not charged to the limit.
+      ws.info.dual_abandoned = true;
+      ws.iteration_limit += ws.info.iterations;
+      ws.k = 0;
+      ws.updates_since_refactor = 0;
+      ws.r_valid = false;
+      ws.Q.topLeftCorner(n, n).setIdentity();
+      ws.q_identity = true;
+      for (Index i = 0; i < m; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kPending;
+      if (x0 != nullptr) {
+        ws.x.head(n) = *x0;
+      } else {
+        ws.x.head(n).setZero();
+      }
+    }
+  }
   for (; level < levels && status == Status::kSolved; ++level) {
     const Index begin = hierarchy.level_begin(level), end = hierarchy.level_end(level);
     // Values of this level's rows at the current x.

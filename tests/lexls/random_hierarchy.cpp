@@ -355,6 +355,32 @@ PlantedConflict planted_conflict(Random& rng, const PlantedConflictSpec& spec) {
   return out;
 }
 
+Hierarchy append_equality_level(Random& rng, const Hierarchy& prefix, Index rows, double p_simple) {
+  const Index n = prefix.num_variables();
+  std::vector<Index> sizes;
+  for (Index j = 0; j < prefix.num_levels(); ++j) sizes.push_back(prefix.level_size(j));
+  sizes.push_back(rows);
+  Hierarchy h(n, sizes);
+  const Index m0 = prefix.num_rows();
+  h.A.topRows(m0) = prefix.A;
+  h.lower.head(m0) = prefix.lower;
+  h.upper.head(m0) = prefix.upper;
+  Vector target(n);
+  for (Index c = 0; c < n; ++c) target[c] = rng.normal(0.0, 2.0);
+  for (Index r = 0; r < rows; ++r) {
+    Vector a = Vector::Zero(n);
+    if (n > 0 && rng.uniform() < p_simple) {
+      const Index c = uniform_index(rng, 0, n - 1);
+      a[c] = rng.uniform(0.5, 2.0);
+    } else {
+      for (Index c = 0; c < n; ++c) a[c] = rng.normal();
+    }
+    const double b = a.dot(target) + rng.normal(0.0, 0.5);
+    h.set_row(m0 + r, a, b, b);
+  }
+  return h;
+}
+
 std::string describe(const Hierarchy& h) {
   std::ostringstream out;
   out << "n=" << h.num_variables() << " m=" << h.num_rows() << " levels=[";

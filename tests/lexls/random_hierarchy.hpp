@@ -47,6 +47,13 @@ struct PlantedFeasible {
 };
 [[nodiscard]] PlantedFeasible planted_feasible(Random& rng, const RandomHierarchySpec& spec);
 
+/// `prefix` with one more level appended: `rows` (≥ n for a positive definite Gram matrix)
+/// equality rows, Gaussian or, with probability p_simple each, single-variable, with right-hand
+/// sides scattered around a random point: the shape of a controller's last level (tracking plus
+/// a regularization of the variables), which the solver's dual path takes.
+[[nodiscard]] Hierarchy append_equality_level(Random& rng, const Hierarchy& prefix, Index rows,
+                                              double p_simple = 0.3);
+
 /// Shape of a planted conflicting problem.
 struct PlantedConflictSpec {
   Index min_variables = 1, max_variables = 6;

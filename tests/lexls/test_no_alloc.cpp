@@ -76,6 +76,11 @@ std::vector<Problem> problems() {
     spec.max_variables = 12;
     spec.max_levels = 10;
     out.push_back({testing::planted_conflict(rng, spec).hierarchy, "planted conflict"});
+    // The dual path, taken (a satisfiable prefix) and abandoned (a conflicting one).
+    const Hierarchy feasible = testing::planted_feasible(rng, testing::large_spec()).hierarchy;
+    out.push_back({testing::append_equality_level(rng, feasible, feasible.num_variables() + 5), "dual path"});
+    const Hierarchy conflicting = testing::random_hierarchy(rng, testing::large_spec());
+    out.push_back({testing::append_equality_level(rng, conflicting, conflicting.num_variables() + 5), "dual path, abandoned"});
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,11 +42,14 @@ std::string strategy_of(const std::filesystem::path& file) {
   return stem.substr(0, stem.rfind('-'));
 }
 
-TEST(LexlsSolverData, MpcSequencePassesCertificate) {
-  CROWDWALK_REQUIRE_SHARED(dir, "data/mpc-sequence");
+// The 120 files against the certificate, cold and warm-started from the previous cycle's x,
+// with the given settings (the dual path on, which takes every file of the sequence, or off:
+// both methods are checked on the real hierarchies). Returns {solves, dual-path solves}.
+std::pair<int, int> check_mpc_sequence(const std::filesystem::path& dir, const Settings& settings, const char* label) {
   const auto files = dat_files(dir);
   EXPECT_EQ(files.size(), 120u);
-  Solver solver, warm_solver;
+  Solver solver(settings), warm_solver(settings);
+  int solves = 0, dual_solves = 0;
   struct Stats {
     int files = 0, failures = 0, warm_failures = 0;
     double worst = 0.0;
@@ -63,6 +67,8 @@ TEST(LexlsSolverData, MpcSequencePassesCertificate) {
     Stats& st = stats[strategy];
     ++st.files;
     const Result res = solver.solve(h);
+    ++solves;
+    dual_solves += res.info.dual_path ? 1 : 0;
     const std::string contract = contract_errors(h, res);
     const auto cert = oracle::certify(h, res.x);
     const auto cmp = compare_lexicographic(cert.ours, cert.oracle, kTol);
@@ -79,7 +85,12 @@ TEST(LexlsSolverData, MpcSequencePassesCertificate) {
     // Warm start from the previous cycle's x (not shifted, so only a start point): same optimum.
     auto it = previous.find(strategy);
     if (it != previous.end() && it->second.x.size() == h.num_variables()) {
-      const Result& warm = warm_solver.solve(h, WarmStart{it->second.x, {}});
+      // With the previous cycle's working set too (unshifted: a rough guess) every other cycle.
+      const bool with_guess = st.files % 2 == 0 && it->second.working_set.size() == static_cast<std::size_t>(h.num_rows());
+      const Result& warm = warm_solver.solve(h, WarmStart{it->second.x, with_guess ? std::span<const RowState>(it->second.working_set)
+                                                                                    : std::span<const RowState>()});
+      ++solves;
+      dual_solves += warm.info.dual_path ? 1 : 0;
       const auto same = compare_lexicographic(recomputed_levels(h, warm), cert.ours, kTol);
       ++st.warm_solves;
       st.warm_iterations += warm.info.iterations;
@@ -95,11 +106,22 @@ TEST(LexlsSolverData, MpcSequencePassesCertificate) {
     previous[strategy] = res;
   }
   for (const auto& [strategy, st] : stats) {
-    std::printf("[mpc-sequence] %-20s %d files, %d failures, %d warm-start failures, max relative gap %.3g; "
-                "iterations cold %ld, warm from previous x %ld over %d solves\n",
-                strategy.c_str(), st.files, st.failures, st.warm_failures, st.worst, st.cold_iterations,
+    std::printf("[mpc-sequence, %s] %-20s %d files, %d failures, %d warm-start failures, max relative gap %.3g; "
+                "iterations cold %ld, warm from the previous cycle %ld over %d solves\n",
+                label, strategy.c_str(), st.files, st.failures, st.warm_failures, st.worst, st.cold_iterations,
                 st.warm_iterations, st.warm_solves);
   }
+  return {solves, dual_solves};
+}
+
+TEST(LexlsSolverData, MpcSequencePassesCertificate) {
+  CROWDWALK_REQUIRE_SHARED(dir, "data/mpc-sequence");
+  // Every level above the last is satisfiable on these files: the dual path takes every solve.
+  const auto [solves, dual] = check_mpc_sequence(dir, Settings{}, "dual path");
+  EXPECT_EQ(dual, solves);
+  Settings level_by_level;
+  level_by_level.dual_path = false;
+  EXPECT_EQ(check_mpc_sequence(dir, level_by_level, "level by level").second, 0);
 }
 
 TEST(LexlsSolverData, WalkingMpcNoWorseThanStoredSolution) {

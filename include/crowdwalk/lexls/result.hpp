@@ -35,6 +35,8 @@ struct Info {
   Index levels_with_freedom = 0;     ///< levels processed before no freedom was left
   Index free_dimension = 0;          ///< dimension of the freedom left after the last level
   Index least_norm_reverted = 0;     ///< 1 when the least-norm stage would have worsened a level (x is then the levels' x)
+  bool dual_path = false;            ///< solved by the dual path: one QP for the last level under all the rows above (Settings::dual_path)
+  bool dual_abandoned = false;       ///< the dual path was tried and given up (the rows above conflict, or a check failed); solved level by level
   double solve_time_us = 0.0;        ///< wall time of solve(), for reporting only
 };
 

@@ -41,6 +41,14 @@ struct Settings {
   /// active set and the next is aimed again (doc/solver.md, "Warm start"). 1 = one try, the guess
   /// is dropped at the first blocking row.
   Index warm_start_rounds = 8;
+  /// When the last level is all equalities with a positive definite Gram matrix (at least as
+  /// many rows as variables, conditioned well enough for the normal equations), first try to
+  /// solve the whole hierarchy as one QP: the last level's least squares under every row above
+  /// as a constraint, by a dual active-set method (doc/solver.md, "The dual path"). That is the
+  /// lexicographic optimum whenever the levels above are all satisfiable; when they are not,
+  /// the method proves it, and the hierarchy is solved level by level as without this setting
+  /// (Info::dual_path, Info::dual_abandoned say which happened).
+  bool dual_path = true;
 
   /// Calls f(name, field) for every field, in declaration order (drives files, CLI, printing).
   template <class F>
@@ -54,6 +62,7 @@ struct Settings {
     f("degenerate_steps_before_bland", degenerate_steps_before_bland);
     f("refactorization_period", refactorization_period);
     f("warm_start_rounds", warm_start_rounds);
+    f("dual_path", dual_path);
   }
 
   /// Throws crowdwalk::InvalidInput naming the field when a value is out of its range.

@@ -1,0 +1,293 @@
+// The solver's dual path (doc/solver.md, "The dual path"): hierarchies whose last level is all
+// equalities with a positive definite Gram matrix are first solved as one QP, the last level's
+// least squares under every row above, by a dual active-set method; when the rows above conflict
+// the path is abandoned and the hierarchy solved level by level. Every answer is checked
+// against the oracles (enumeration on small problems, the level-by-level certificate on the
+// others) and against the solver with the path switched off.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "crowdwalk/core/random.hpp"
+#include "crowdwalk/lexls/solver.hpp"
+#include "oracle.hpp"
+#include "random_hierarchy.hpp"
+#include "test_solver_checks.hpp"
+
+namespace crowdwalk::lexls {
+namespace {
+
+using oracle::compare_lexicographic;
+using oracle::describe_levels;
+using testing::contract_errors;
+using testing::describe;
+using testing::dump;
+using testing::recomputed_levels;
+using testing::seed_count;
+
+constexpr double kTol = oracle::kLevelTolerance;
+constexpr std::uint64_t kFeasibleStream = 2101;
+constexpr std::uint64_t kConflictStream = 2102;
+constexpr std::uint64_t kWarmStream = 2103;
+constexpr double inf = kInfinity;
+
+Settings without_dual() {
+  Settings s;
+  s.dual_path = false;
+  return s;
+}
+
+// A problem of the family: a prefix (planted feasible or random, small or large) and a last
+// level of n to 2n equality rows.
+Hierarchy family(Random& rng, bool feasible, bool small) {
+  const auto spec = small ? testing::small_spec() : testing::large_spec();
+  const Hierarchy prefix = feasible ? testing::planted_feasible(rng, spec).hierarchy : testing::random_hierarchy(rng, spec);
+  const Index n = prefix.num_variables();
+  const Index rows = n + static_cast<Index>(rng.uniform() * static_cast<double>(n + 1));
+  return testing::append_equality_level(rng, prefix, rows);
+}
+
+// The checks of one answer r of the solver (dual path on), against `alone`, the same solve
+// with the path off. An answer of the dual path must pass the oracle (exact enumeration when
+// the problem is small enough, else the certificate of x) and be no worse than the
+// level-by-level one; an answer after the path was abandoned (or not tried) must be that of
+// the level-by-level solver, bitwise (the path leaves nothing behind), whose own correctness
+// the tests of test_solver.cpp check. Returns an empty string when all pass.
+std::string check(const Hierarchy& h, const Result& r, const Result& alone) {
+  std::string out;
+  if (!r.info.dual_path) {
+    if (r.info.status != alone.info.status) {
+      out += "status " + std::string(to_string(r.info.status)) + ", level by level " +
+             std::string(to_string(alone.info.status)) + "\n";
+    }
+    if (alone.info.status == Status::kSolved && (r.x != alone.x || r.working_set != alone.working_set)) {
+      out += "not the level-by-level answer\n";
+    }
+    return out;
+  }
+  out += contract_errors(h, r);
+  const Vector ours = recomputed_levels(h, r);
+  if (h.num_rows() <= 12) {
+    const auto exact = oracle::enumerate_active_sets(h);
+    if (!exact.complete) return out + "enumeration incomplete (oracle bug)";
+    const auto cmp = compare_lexicographic(ours, exact.level_violation_sq, kTol);
+    if (cmp.first_difference >= 0) out += "enumeration: " + cmp.describe() + "\n" + describe_levels(ours, exact.level_violation_sq);
+  } else {
+    const auto cert = oracle::certify(h, r.x);
+    const auto cmp = compare_lexicographic(cert.ours, cert.oracle, kTol);
+    if (!cmp.ok()) out += "certificate: " + cmp.describe() + "\n" + describe_levels(cert.ours, cert.oracle);
+  }
+  if (alone.info.status == Status::kSolved) {
+    const auto same = compare_lexicographic(ours, recomputed_levels(h, alone), kTol);
+    if (!same.ok()) out += "level by level: " + same.describe() + "\n" + describe_levels(ours, recomputed_levels(h, alone));
+  }
+  return out;
+}
+
+// Counts of a family's run, printed by each test.
+struct Tally {
+  int dual = 0, abandoned = 0, failures = 0, alone_failures = 0;
+  long iterations = 0, alone_iterations = 0;
+  std::string alone_failed;  // which problems the level-by-level solver itself failed
+  void add(const Result& r, const Result& alone, const std::string& label) {
+    dual += r.info.dual_path ? 1 : 0;
+    abandoned += r.info.dual_abandoned ? 1 : 0;
+    iterations += r.info.iterations;
+    alone_iterations += alone.info.iterations;
+    if (alone.info.status != Status::kSolved) {
+      ++alone_failures;
+      alone_failed += " " + label;
+    }
+  }
+  [[nodiscard]] std::string summary() const {
+    char b[200];
+    std::snprintf(b, sizeof b, "%d by the dual path, %d abandoned, %d failures; iterations %ld (level by level %ld)",
+                  dual, abandoned, failures, iterations, alone_iterations);
+    return std::string(b) + (alone_failures > 0 ? "; the level-by-level solver alone fails on" + alone_failed +
+                                                      " (doc/solver.md, known limits)"
+                                                : "");
+  }
+};
+
+// Satisfiable levels above: the dual path takes (nearly) every one of them, with the
+// lexicographic optimum.
+TEST(LexlsSolverDual, FeasiblePrefixesAreSolvedByTheDualPath) {
+  Solver solver, alone_solver(without_dual());
+  Tally tally;
+  const std::uint64_t count = seed_count(200);
+  for (std::uint64_t seed = 0; seed < count; ++seed) {
+    Random rng(derive_seed(kFeasibleStream, seed));
+    const Hierarchy h = family(rng, /*feasible=*/true, /*small=*/seed % 2 == 0);
+    const Result& r = solver.solve(h);
+    const Result& alone = alone_solver.solve(h);
+    EXPECT_FALSE(alone.info.dual_path || alone.info.dual_abandoned) << "the setting is off";
+    tally.add(r, alone, "seed " + std::to_string(seed));
+    const std::string errors = check(h, r, alone);
+    if (!errors.empty() && ++tally.failures <= 5) {
+      ADD_FAILURE() << "feasible prefix seed " << seed << " " << describe(h) << " (dual " << r.info.dual_path
+                    << ", abandoned " << r.info.dual_abandoned << "):\n"
+                    << errors << dump(h);
+    }
+  }
+  EXPECT_EQ(tally.failures, 0);
+  // A planted-feasible prefix is satisfiable: only a last level too ill-conditioned for the
+  // normal equations, or a numerically hard prefix, may turn the path away.
+  EXPECT_GE(tally.dual, static_cast<int>(count * 9 / 10));
+  std::printf("[dual, feasible prefix] %llu problems: %s\n", static_cast<unsigned long long>(count),
+              tally.summary().c_str());
+}
+
+// Levels above that may conflict: the dual path either proves them satisfiable by solving, or
+// is abandoned; either way the answer is the lexicographic optimum.
+TEST(LexlsSolverDual, ConflictingPrefixesAreAbandonedAndSolvedLevelByLevel) {
+  Solver solver, alone_solver(without_dual());
+  Tally tally;
+  const std::uint64_t count = seed_count(200);
+  for (std::uint64_t seed = 0; seed < count; ++seed) {
+    Random rng(derive_seed(kConflictStream, seed));
+    const Hierarchy h = family(rng, /*feasible=*/false, /*small=*/seed % 2 == 0);
+    const Result& r = solver.solve(h);
+    const Result& alone = alone_solver.solve(h);
+    tally.add(r, alone, "seed " + std::to_string(seed));
+    std::string errors = check(h, r, alone);
+    if (r.info.dual_path) {
+      // Taken only when every level above is satisfiable.
+      const Vector levels = recomputed_levels(h, r);
+      for (Index j = 0; j + 1 < h.num_levels(); ++j) {
+        if (levels[j] > 1e-12) errors += "dual path taken with level " + std::to_string(j) + " violated\n";
+      }
+    }
+    if (!errors.empty() && ++tally.failures <= 5) {
+      ADD_FAILURE() << "conflicting prefix seed " << seed << " " << describe(h) << " (dual " << r.info.dual_path
+                    << ", abandoned " << r.info.dual_abandoned << "):\n"
+                    << errors << dump(h);
+    }
+  }
+  EXPECT_EQ(tally.failures, 0);
+  EXPECT_GT(tally.abandoned, 0);
+  EXPECT_GT(tally.dual, 0);
+  std::printf("[dual, random prefix] %llu problems: %s\n", static_cast<unsigned long long>(count),
+              tally.summary().c_str());
+}
+
+// Warm starts of the dual path (the guessed active rows seed its active set): from the cold
+// solution, from a random guess and from a guess marking every bounded row active, each
+// checked as above against the same warm start with the path off.
+TEST(LexlsSolverDual, WarmStartsGiveTheColdOptimum) {
+  Solver cold_solver, solver, alone_solver(without_dual());
+  Tally tally;
+  long cold_iterations = 0, warm_iterations = 0;
+  const std::uint64_t count = seed_count(120);
+  for (std::uint64_t seed = 0; seed < count; ++seed) {
+    Random rng(derive_seed(kWarmStream, seed));
+    const Hierarchy h = family(rng, /*feasible=*/seed % 3 != 0, /*small=*/seed % 2 == 0);
+    const Result cold = cold_solver.solve(h);
+    const Index m = h.num_rows();
+    std::vector<RowState> random_guess(static_cast<std::size_t>(m)), all_active(static_cast<std::size_t>(m));
+    for (Index i = 0; i < m; ++i) {
+      const double u = rng.uniform();
+      RowState s = RowState::kInactive, a = RowState::kInactive;
+      if (h.lower[i] == h.upper[i]) {
+        s = a = RowState::kEquality;
+      } else {
+        if (u < 0.3 && std::isfinite(h.lower[i])) s = RowState::kLower;
+        if (u > 0.7 && std::isfinite(h.upper[i])) s = RowState::kUpper;
+        if (std::isfinite(h.lower[i])) a = RowState::kLower;
+        else if (std::isfinite(h.upper[i])) a = RowState::kUpper;
+      }
+      random_guess[static_cast<std::size_t>(i)] = s;
+      all_active[static_cast<std::size_t>(i)] = a;
+    }
+    const struct {
+      const char* what;
+      std::span<const RowState> guess;
+    } starts[] = {{"the cold solution", cold.working_set}, {"a random guess", random_guess}, {"every row active", all_active}};
+    for (const auto& start : starts) {
+      const WarmStart warm{cold.x, start.guess};
+      const Result& r = solver.solve(h, warm);
+      const Result& alone = alone_solver.solve(h, warm);
+      if (start.guess.data() == cold.working_set.data()) {
+        cold_iterations += cold.info.iterations;
+        warm_iterations += r.info.iterations;
+      }
+      tally.add(r, alone, "seed " + std::to_string(seed) + " (from " + start.what + ")");
+      const std::string errors = check(h, r, alone);
+      if (!errors.empty() && ++tally.failures <= 5) {
+        ADD_FAILURE() << "warm start from " << start.what << ", seed " << seed << " " << describe(h) << " (dual "
+                      << r.info.dual_path << ", abandoned " << r.info.dual_abandoned << "):\n"
+                      << errors << dump(h);
+      }
+    }
+  }
+  EXPECT_EQ(tally.failures, 0);
+  std::printf("[dual, warm starts] %llu problems, 3 starts each: %s; iterations cold %ld, warm from the cold "
+              "solution %ld\n",
+              static_cast<unsigned long long>(count), tally.summary().c_str(), cold_iterations, warm_iterations);
+}
+
+// Hand-solved cases, one per branch of the path.
+TEST(LexlsSolverDual, HandSolvedCasesTakeTheExpectedBranch) {
+  struct Case {
+    const char* name;
+    Index n;
+    std::vector<Index> sizes;
+    std::vector<std::vector<double>> rows;  // a..., lower, upper
+    std::vector<double> x;                  // the lexicographic optimum
+    bool dual, abandoned;
+  };
+  const std::vector<Case> cases = {
+      // x1 + x2 = 1 twice (the copy is implied), then x = (3, 0): min (x1−3)² + x2² on the line.
+      {"implied equality", 2, {2, 2}, {{1, 1, 1, 1}, {2, 2, 2, 2}, {1, 0, 3, 3}, {0, 1, 0, 0}}, {2.0, -1.0}, true, false},
+      // x1 + x2 = 1 and = 2 conflict: level 0's least squares holds x1 + x2 = 1.5.
+      {"conflicting equalities", 2, {2, 2}, {{1, 1, 1, 1}, {1, 1, 2, 2}, {1, 0, 3, 3}, {0, 1, 0, 0}}, {2.25, -0.75}, false, true},
+      // x1 ≥ 1, then x1 ≤ 0 (beaten by the row above: x1 = 1), then x = (5, 1).
+      {"conflicting inequalities", 2, {1, 1, 2}, {{1, 0, 1, inf}, {1, 0, -inf, 0}, {1, 0, 5, 5}, {0, 1, 1, 1}}, {1.0, 1.0}, false, true},
+      // The box |x| ≤ 1 and x1 + x2 ≤ 1, then x = (2, 2): the projection (0.5, 0.5), the box inactive.
+      {"projection", 2, {5, 2}, {{1, 0, -1, 1}, {0, 1, -1, 1}, {1, 1, -inf, 1}, {1, 0, -1, 1}, {0, 1, -1, 1}, {1, 0, 2, 2}, {0, 1, 2, 2}},
+       {0.5, 0.5}, true, false},
+      // x1 ≤ 2.5 and x1 + x2 ≤ 2.4 under (x1 − 3)² + 100 x2²: from (3, 0) the first is the farther
+      // and joins first, x = (2.5, 0); the second then joins, and its minimum alone, x1 = 3 + 100 x2
+      // on x1 + x2 = 2.4, lies strictly inside the first: the first's multiplier reaches zero on
+      // the way and it leaves (a partial step).
+      {"a constraint leaves", 2, {2, 2}, {{1, 0, -inf, 2.5}, {1, 1, -inf, 2.4}, {1, 0, 3, 3}, {0, 10, 0, 0}},
+       {3.0 - 60.0 / 101.0, -0.6 / 101.0}, true, false},
+      // A zero row whose bounds exclude 0: level 0 cannot be met (its optimum is ‖v‖² = 1).
+      {"unsatisfiable zero row", 1, {1, 1}, {{0, 1, inf}, {1, 2, 2}}, {2.0}, false, true},
+      // Last level with fewer rows than variables: not eligible, not tried.
+      {"last level too short", 2, {1, 1}, {{1, 0, -inf, 1}, {1, 1, 3, 3}}, {1.0, 2.0}, false, false},
+      // Last level with an inequality: not eligible.
+      {"last level with an inequality", 1, {1, 1}, {{1, 0, 1}, {1, 2, inf}}, {1.0}, false, false},
+      // Nearly dependent columns: G's Cholesky factor has a diagonal ratio below 1e-4: turned away
+      // (x is then known only to the feasibility tolerance: x2 · 1e-6 ≈ 0).
+      {"ill-conditioned last level", 2, {1, 2}, {{1, 0, -inf, 5}, {1, 1, 2, 2}, {1, 1.0 + 1e-6, 2, 2}}, {}, false, true},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    Hierarchy h(c.n, c.sizes);
+    for (Index i = 0; i < h.num_rows(); ++i) {
+      const auto& row = c.rows[static_cast<std::size_t>(i)];
+      h.set_row(i, Eigen::Map<const Vector>(row.data(), c.n), row[static_cast<std::size_t>(c.n)],
+                row[static_cast<std::size_t>(c.n + 1)]);
+    }
+    Solver solver, reference(without_dual());
+    const Result& r = solver.solve(h);
+    EXPECT_EQ(contract_errors(h, r), "");
+    EXPECT_EQ(r.info.dual_path, c.dual);
+    EXPECT_EQ(r.info.dual_abandoned, c.abandoned);
+    const Result& ref = reference.solve(h);
+    if (c.x.empty()) {
+      // x is not unique to the tolerance here: the level-by-level answer, bitwise.
+      EXPECT_EQ(r.x, ref.x);
+      continue;
+    }
+    for (Index k = 0; k < c.n; ++k) {
+      EXPECT_NEAR(r.x[k], c.x[static_cast<std::size_t>(k)], 1e-9) << "x[" << k << "]";
+      EXPECT_NEAR(ref.x[k], c.x[static_cast<std::size_t>(k)], 1e-9) << "x[" << k << "], level by level";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace crowdwalk::lexls
