@@ -132,8 +132,10 @@ TEST(LexlsSolverDual, FeasiblePrefixesAreSolvedByTheDualPath) {
     }
   }
   EXPECT_EQ(tally.failures, 0);
-  // A planted-feasible prefix is satisfiable: only a last level too ill-conditioned for the
-  // normal equations, or a numerically hard prefix, may turn the path away.
+  // A planted-feasible prefix is satisfiable: only the last level's Gram matrix may turn the
+  // path away, when it is singular or too ill-conditioned for the normal equations (the
+  // generator's single-variable rows can repeat a variable: with n to 2n rows, a few of the
+  // default seeds' last levels are rank deficient; all 9 abandoned ones are turned away there).
   EXPECT_GE(tally.dual, static_cast<int>(count * 9 / 10));
   std::printf("[dual, feasible prefix] %llu problems: %s\n", static_cast<unsigned long long>(count),
               tally.summary().c_str());
