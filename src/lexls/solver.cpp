@@ -207,6 +207,22 @@ struct Solver::Workspace {
     dual_r.resize(cap_n);
   }
 
+  // The state every solve starts from (and the level-by-level solve after an abandoned dual
+  // path): x = x0 (or 0), no active row, Q = I, every row pending.
+  void start(const Eigen::Ref<const Vector>* x0) {
+    k = 0;
+    updates_since_refactor = 0;
+    r_valid = false;
+    Q.topLeftCorner(n, n).setIdentity();
+    q_identity = true;
+    std::fill(status.begin(), status.begin() + m, Row::kPending);
+    if (x0 != nullptr) {
+      x.head(n) = *x0;
+    } else {
+      x.head(n).setZero();
+    }
+  }
+
   [[nodiscard]] Index r() const { return n - k; }
   // True when x cannot move any more: no free direction, and no active inequality to drop.
   [[nodiscard]] bool no_freedom() const {
@@ -263,17 +279,10 @@ struct Solver::Workspace {
   // dependent on the rows already active. With update_r, R and d are carried along.
   bool hard_add(Index i, bool update_r) {
     project_row(i);
-    return hard_add_projected(i, update_r, row_norm[i]);
-  }
-
-  // hard_add with w = Qᵀ a already computed (a is row i, or a multiple of it; the dual path
-  // passes its signed normal). The row is dependent when w's free part is below
-  // rank_tolerance × scale.
-  bool hard_add_projected(Index i, bool update_r, double scale) {
     const Index rr = r();
     if (rr == 0) return false;
     const double free_norm = w.segment(k, rr).norm();
-    if (!(free_norm > settings->rank_tolerance * std::max(scale, 1e-300))) return false;
+    if (!(free_norm > settings->rank_tolerance * std::max(row_norm[i], 1e-300))) return false;
     q_identity = false;
     // Rotate the free part of w into its first entry (column k of Q), bottom up.
     for (Index c = n - 1; c > k; --c) {
@@ -1403,7 +1412,7 @@ struct Solver::Workspace {
   // step, active ones leave when their multipliers would turn negative. In the coordinates
   // u = Lᵀ x (G = L Lᵀ) the objective is a distance, so the only factors are Q (holding
   // J = L⁻ᵀ Q̂, Q̂ orthogonal) and T (J₁ᵀ N = T, N the signed normals of the active rows),
-  // updated by hard_add_projected and hard_remove as in the primal method; there is no level
+  // updated by dual_append (one reflection) and hard_remove as in the primal method; no level
   // factor R to carry. A constraint that cannot join (dependent on the active ones, none of
   // which can give way) proves the rows above inconsistent: the path is abandoned and the
   // hierarchy solved level by level. So is any run that ends without passing the final checks.
@@ -1498,10 +1507,11 @@ struct Solver::Workspace {
     if (!dual_factor(top_end)) return false;
     for (Index i = 0; i < top_end; ++i) status[static_cast<std::size_t>(i)] = Row::kInactive;
     for (Index i = top_end; i < m; ++i) status[static_cast<std::size_t>(i)] = Row::kObjEquality;
-    // Equality rows first: with no inequality active yet, they join by full steps.
+    // Equality rows first: with no inequality active yet, they join by full steps (nothing
+    // gives way).
     for (Index i = 0; i < top_end; ++i) {
       if (lo[i] != up[i]) continue;
-      if (!dual_add_equality(i, lo[i])) return false;
+      if (!dual_add(i, 1.0, lo[i], /*equality=*/true)) return false;
     }
     if (!guess.empty() && !dual_seed(top_end, guess)) return false;
     for (;;) {
@@ -1532,7 +1542,7 @@ struct Solver::Workspace {
 
   // Row i joins the active set, w = Jᵀ n (its signed normal) in w: one Householder reflection
   // of J's free columns maps w's free part onto its first entry (4 n r flops, against 6 n r for
-  // hard_add_projected's Givens sweep: the dual path has no level factor R whose structure
+  // hard_add's Givens sweep: the dual path has no level factor R whose structure
   // would need the rotations one at a time). False when n is dependent on the active rows
   // (free part below rank_tolerance × scale).
   bool dual_append(Index i, double scale) {
@@ -1611,10 +1621,7 @@ struct Solver::Workspace {
   //   x = J₂ J₂ᵀ c + J₁ T⁻ᵀ b,   T λ = T⁻ᵀ b − J₁ᵀ c
   // (in the coordinates u = Lᵀx: the point of the active set nearest the unconstrained minimum).
   void dual_point() {
-    for (Index c = 0; c < k; ++c) {
-      const Index row = active_row[static_cast<std::size_t>(c)];
-      mu[c] = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? -up[row] : lo[row];
-    }
+    for (Index c = 0; c < k; ++c) mu[c] = dual_bound(c);
     T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
     dual_lambda.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * dual_c.head(n);
     dual_lambda.head(k) = mu.head(k) - dual_lambda.head(k);
@@ -1625,42 +1632,17 @@ struct Solver::Workspace {
     x.head(n).noalias() += Q.leftCols(k).topRows(n) * mu.head(k);
   }
 
-  // Equality row p joins the active set (before any inequality: nothing can give way, and
-  // its multiplier has no sign): one step along z = J₂ J₂ᵀ a_p to a_p·x = b. A row dependent on
-  // the active ones is implied by them when it holds at x (kImplicitEquality), else the rows
-  // are inconsistent (false).
-  bool dual_add_equality(Index p, double bound) {
-    project_row(p);  // w = Jᵀ a_p
-    const Index rr = r();
-    const double w_norm = w.head(n).norm();
-    const double free_sq = rr > 0 ? w.segment(k, rr).squaredNorm() : 0.0;
-    const double slack = row_dot(p, x) - bound;
-    if (!(std::sqrt(free_sq) > settings->rank_tolerance * std::max(w_norm, 1e-300))) {
-      if (!(std::abs(slack) <= feas_tol(p))) return false;
-      status[static_cast<std::size_t>(p)] = Row::kImplicitEquality;
-      return true;
-    }
-    const double t = -slack / free_sq;
-    dx.head(n).noalias() = Q.block(0, k, n, rr) * w.segment(k, rr);
-    x.head(n) += t * dx.head(n);
-    dual_r.head(k) = w.head(k);
-    T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_r.head(k));
-    dual_lambda.head(k) -= t * dual_r.head(k);
-    ++info.iterations;
-    if (!dual_append(p, w_norm)) return false;
-    status[static_cast<std::size_t>(p)] = Row::kHardEquality;
-    dual_lambda[k - 1] = t;
-    return true;
-  }
-
-  // Inequality row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign ×
-  // the violated bound), the Goldfarb-Idnani way: the primal step z = J₂ J₂ᵀ n raises n·x at
-  // the least cost in the objective, the dual direction r = T⁻¹ J₁ᵀ n says how the active
+  // Row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign × the
+  // violated bound), the Goldfarb-Idnani way: the primal step z = J₂ J₂ᵀ n raises n·x at the
+  // least cost in the objective, the dual direction r = T⁻¹ J₁ᵀ n says how the active
   // multipliers pay for it; the step stops where the constraint is met (full step: p joins)
   // or where an active inequality's multiplier reaches zero (partial step: that one leaves,
   // and p is tried again). False when p cannot join: dependent on the active rows with none
   // able to give way, which proves the constraints inconsistent (or the iteration limit).
-  bool dual_add(Index p, double sign, double bound) {
+  // An equality row (sign = 1, b its value; they join before any inequality, so nothing gives
+  // way) takes one full step of either sign to n·x = b; if it is dependent on the active rows
+  // it is implied by them when it holds at x (kImplicitEquality), else inconsistent.
+  bool dual_add(Index p, double sign, double bound, bool equality = false) {
     double lambda_p = 0.0;
     for (;;) {
       if (info.iterations >= iteration_limit) return false;
@@ -1670,7 +1652,12 @@ struct Solver::Workspace {
       const double w_norm = w.head(n).norm();
       const double free_sq = rr > 0 ? w.segment(k, rr).squaredNorm() : 0.0;
       const bool dependent = !(std::sqrt(free_sq) > settings->rank_tolerance * std::max(w_norm, 1e-300));
-      const double slack = sign * row_dot(p, x) - bound;  // < 0: not met yet
+      const double slack = sign * row_dot(p, x) - bound;  // < 0: not met yet (an inequality)
+      if (dependent && equality) {
+        if (!(std::abs(slack) <= feas_tol(p))) return false;
+        status[static_cast<std::size_t>(p)] = Row::kImplicitEquality;
+        return true;
+      }
       dual_r.head(k) = w.head(k);
       T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_r.head(k));
       double t_partial = kInfinity;
@@ -1684,7 +1671,7 @@ struct Solver::Workspace {
           drop = c;
         }
       }
-      const double t_full = dependent ? kInfinity : std::max(-slack, 0.0) / free_sq;
+      const double t_full = dependent ? kInfinity : (equality ? -slack : std::max(-slack, 0.0)) / free_sq;
       const double t = std::min(t_partial, t_full);
       if (!std::isfinite(t)) return false;  // nothing gives way: inconsistent
       if (!dependent) {
@@ -1696,7 +1683,8 @@ struct Solver::Workspace {
       ++info.iterations;
       if (t_full <= t_partial) {
         if (!dual_append(p, w_norm)) return false;
-        status[static_cast<std::size_t>(p)] = sign < 0.0 ? Row::kHardUpper : Row::kHardLower;
+        status[static_cast<std::size_t>(p)] =
+            equality ? Row::kHardEquality : (sign < 0.0 ? Row::kHardUpper : Row::kHardLower);
         dual_lambda[k - 1] = lambda_p;
         return true;
       }
@@ -1708,9 +1696,13 @@ struct Solver::Workspace {
   }
 
   // The signed normal's sign of the active row in position c (+1 for lower bounds and
-  // equalities, −1 for upper bounds) and its bound b_c (n_c·x = b_c on the active set).
+  // equalities, −1 for upper bounds), and its signed bound b_c (n_c·x = b_c on the active set).
   [[nodiscard]] double dual_sign(Index c) const {
     return status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])] == Row::kHardUpper ? -1.0 : 1.0;
+  }
+  [[nodiscard]] double dual_bound(Index c) const {
+    const Index row = active_row[static_cast<std::size_t>(c)];
+    return status[static_cast<std::size_t>(row)] == Row::kHardUpper ? -up[row] : lo[row];
   }
 
   // One step of iterative refinement on the KKT system of the final active set (the factors
@@ -1730,8 +1722,7 @@ struct Solver::Workspace {
       const Index row = active_row[static_cast<std::size_t>(c)];
       const double sgn = dual_sign(c);
       g.head(n) += (sgn * dual_lambda[c]) * h->A.row(row).transpose();
-      const double bound = status[static_cast<std::size_t>(row)] == Row::kHardUpper ? up[row] : lo[row];
-      mu[c] = sgn * (bound - row_dot(row, x));
+      mu[c] = dual_bound(c) - sgn * row_dot(row, x);
     }
     T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
     const Index rr = r();
@@ -1888,12 +1879,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.iteration_limit = settings_.iteration_limit_per_row * (m + n) + 10;
   ws.degenerate_run = 0;
   ws.bland = false;
-  ws.k = 0;
-  ws.updates_since_refactor = 0;
-  ws.r_valid = false;
   ws.skip_least_norm = false;
-  ws.Q.topLeftCorner(n, n).setIdentity();
-  ws.q_identity = true;
 
   // Per-row data: norms (vectorized), single-variable rows (a scan that stops at a row's second
   // nonzero, which dense rows reach within a few entries), effective bounds.
@@ -1912,16 +1898,10 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     }
     ws.simple_var[static_cast<std::size_t>(i)] = var;
     ws.simple_coef[i] = var >= 0 ? hierarchy.A(i, var) : 0.0;
-    ws.status[static_cast<std::size_t>(i)] = Row::kPending;
   }
   ws.lo.head(m) = hierarchy.lower;
   ws.up.head(m) = hierarchy.upper;
-
-  if (x0 != nullptr) {
-    ws.x.head(n) = *x0;
-  } else {
-    ws.x.head(n).setZero();
-  }
+  ws.start(x0);
 
   Status status = Status::kSolved;
   Index level = 0;
@@ -1937,17 +1917,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       // not charged to the limit.
       ws.info.dual_abandoned = true;
       ws.iteration_limit += ws.info.iterations;
-      ws.k = 0;
-      ws.updates_since_refactor = 0;
-      ws.r_valid = false;
-      ws.Q.topLeftCorner(n, n).setIdentity();
-      ws.q_identity = true;
-      for (Index i = 0; i < m; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kPending;
-      if (x0 != nullptr) {
-        ws.x.head(n) = *x0;
-      } else {
-        ws.x.head(n).setZero();
-      }
+      ws.start(x0);
     }
   }
   for (; level < levels && status == Status::kSolved; ++level) {

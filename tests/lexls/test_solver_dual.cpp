@@ -101,6 +101,13 @@ struct Tally {
       alone_failed += " " + label;
     }
   }
+  // Counts a failure when `errors` is not empty, and reports the first five in full.
+  void report(const std::string& errors, const std::string& what, const Hierarchy& h, const Result& r) {
+    if (errors.empty() || ++failures > 5) return;
+    ADD_FAILURE() << what << " " << describe(h) << " (dual " << r.info.dual_path << ", abandoned "
+                  << r.info.dual_abandoned << "):\n"
+                  << errors << dump(h);
+  }
   [[nodiscard]] std::string summary() const {
     char b[200];
     std::snprintf(b, sizeof b, "%d by the dual path, %d abandoned, %d failures; iterations %ld (level by level %ld)",
@@ -124,12 +131,7 @@ TEST(LexlsSolverDual, FeasiblePrefixesAreSolvedByTheDualPath) {
     const Result& alone = alone_solver.solve(h);
     EXPECT_FALSE(alone.info.dual_path || alone.info.dual_abandoned) << "the setting is off";
     tally.add(r, alone, "seed " + std::to_string(seed));
-    const std::string errors = check(h, r, alone);
-    if (!errors.empty() && ++tally.failures <= 5) {
-      ADD_FAILURE() << "feasible prefix seed " << seed << " " << describe(h) << " (dual " << r.info.dual_path
-                    << ", abandoned " << r.info.dual_abandoned << "):\n"
-                    << errors << dump(h);
-    }
+    tally.report(check(h, r, alone), "feasible prefix seed " + std::to_string(seed), h, r);
   }
   EXPECT_EQ(tally.failures, 0);
   // A planted-feasible prefix is satisfiable: only the last level's Gram matrix may turn the
@@ -161,11 +163,7 @@ TEST(LexlsSolverDual, ConflictingPrefixesAreAbandonedAndSolvedLevelByLevel) {
         if (levels[j] > 1e-12) errors += "dual path taken with level " + std::to_string(j) + " violated\n";
       }
     }
-    if (!errors.empty() && ++tally.failures <= 5) {
-      ADD_FAILURE() << "conflicting prefix seed " << seed << " " << describe(h) << " (dual " << r.info.dual_path
-                    << ", abandoned " << r.info.dual_abandoned << "):\n"
-                    << errors << dump(h);
-    }
+    tally.report(errors, "conflicting prefix seed " + std::to_string(seed), h, r);
   }
   EXPECT_EQ(tally.failures, 0);
   EXPECT_GT(tally.abandoned, 0);
@@ -215,12 +213,8 @@ TEST(LexlsSolverDual, WarmStartsGiveTheColdOptimum) {
         warm_iterations += r.info.iterations;
       }
       tally.add(r, alone, "seed " + std::to_string(seed) + " (from " + start.what + ")");
-      const std::string errors = check(h, r, alone);
-      if (!errors.empty() && ++tally.failures <= 5) {
-        ADD_FAILURE() << "warm start from " << start.what << ", seed " << seed << " " << describe(h) << " (dual "
-                      << r.info.dual_path << ", abandoned " << r.info.dual_abandoned << "):\n"
-                      << errors << dump(h);
-      }
+      tally.report(check(h, r, alone), std::string("warm start from ") + start.what + ", seed " + std::to_string(seed), h,
+                   r);
     }
   }
   EXPECT_EQ(tally.failures, 0);
