@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -80,9 +81,26 @@ struct Givens {
 // banded Gram matrices of a controller's tracking rows). Eigen's LLT runs its blocked variant
 // from size 32 on, with blocks of 8 at size 40: measured 3× slower here. False when a pivot is
 // not positive.
+//
+// With lead > 0, the leading lead × lead block already holds L₁₁ (of an identical G₁₁) and
+// only rows [lead, size) are computed: L₂₁ and L₂₂. Each entry goes through the same operations
+// in the same order as in the full factorization (a sequence of axpys, then one division), so
+// the result is bitwise that of factoring from scratch (dual_factor's cache relies on it).
 template <class Block>
-bool cholesky_lower(Block& g, Index size) {
-  for (Index j = 0; j < size; ++j) {
+bool cholesky_lower(Block& g, Index size, Index lead = 0) {
+  // L₂₁ (rows [lead, size) of the first lead columns) row by row: few rows, and a column
+  // axpy of that length costs more to set up than to run.
+  for (Index i = lead; i < size; ++i) {
+    for (Index j = 0; j < lead; ++j) {
+      double s = g(i, j);
+      for (Index p = 0; p < j; ++p) {
+        const double ljp = g(j, p);
+        if (ljp != 0.0) s -= ljp * g(i, p);
+      }
+      g(i, j) = s / g(j, j);
+    }
+  }
+  for (Index j = lead; j < size; ++j) {
     auto col = g.col(j).segment(j, size - j);
     for (Index p = 0; p < j; ++p) {
       const double ljp = g(j, p);
@@ -131,6 +149,11 @@ struct Solver::Workspace {
   Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
   Vector dual_c, dual_lambda, dual_r;  // (n) each, the dual path's c = A_Pᵀ b_P, multipliers
                                        // (one per column of T) and dual step direction
+  // The dual path's factors of G = A_Pᵀ A_P, kept from one solve to the next (dual_factor):
+  Matrix chol_l;                   // (n × n) L (lower triangle)
+  Matrix chol_j;                   // (n × n) J = L⁻ᵀ (upper triangle; zero below, always)
+  RowMatrix chol_a;                // (m × n) the last level's rows they were computed from
+  Index chol_n = 0, chol_rows = 0; // their size; chol_n = 0: nothing kept
   bool r_valid = false;
   bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
   bool skip_least_norm = false;
@@ -205,6 +228,15 @@ struct Solver::Workspace {
     dual_c.resize(cap_n);
     dual_lambda.resize(cap_n);
     dual_r.resize(cap_n);
+    // The dual path's kept factors survive a change of capacity that still holds them (their
+    // values are copied; the answer does not depend on where they are stored).
+    if (chol_n > cap_n || chol_rows > cap_m) chol_n = chol_rows = 0;
+    chol_l.conservativeResize(cap_n, cap_n);
+    Matrix j = Matrix::Zero(cap_n, cap_n);
+    const Index kept = std::min<Index>(chol_j.rows(), cap_n);
+    j.topLeftCorner(kept, kept) = chol_j.topLeftCorner(kept, kept);
+    chol_j.swap(j);
+    chol_a.conservativeResize(cap_m, cap_n);
   }
 
   // The state every solve starts from (and the level-by-level solve after an abandoned dual
@@ -1428,73 +1460,99 @@ struct Solver::Workspace {
     return true;
   }
 
-  // G = A_Pᵀ A_P = L Lᵀ (L in R's lower triangle), dual_c = A_Pᵀ b_P, x = G⁻¹ c (the
-  // unconstrained minimum) and Q = J = L⁻ᵀ. Single-variable rows add to G's diagonal only.
-  // False when G is not clearly positive definite (L's diagonal ratio at most
+  // G = A_Pᵀ A_P = L Lᵀ, dual_c = A_Pᵀ b_P, x = G⁻¹ c (the unconstrained minimum) and
+  // Q = J = L⁻ᵀ. False when G is not clearly positive definite (L's diagonal ratio at most
   // kNormalConditioning, as for cholesky_r: the squared condition number then costs at most
   // ~1e-8 relative, which dual_refine removes).
+  //
+  // L and J are kept for the next solve. When the last level's rows agree bitwise with those
+  // they came from in their first `lead` columns (a controller's: the jerk columns, which the
+  // receding horizon leaves unchanged, while the footstep columns move), G₁₁, L₁₁ and J's first
+  // lead columns are unchanged, and only G's, L's and J's trailing rows or columns are
+  // computed: O((n − lead) n m_P) instead of O(n² m_P + n³). Every entry is computed by the
+  // same operations in the same order whether it is kept or recomputed (G entry by entry in
+  // row order, cholesky_lower, J column by column), so the answer is bitwise that of a fresh
+  // Solver: the workspace's history changes the time, not the result.
   bool dual_factor(Index begin) {
-    auto gram = R.topLeftCorner(n, n);
-    gram.triangularView<Eigen::Lower>().setZero();
-    dual_c.head(n).setZero();
-    // Rows with few nonzeros (a controller's tracking rows are banded) are accumulated entry
-    // by entry, Σ nnz² / 2 multiply-adds; the others by one symmetric rank update. The row's
-    // nonzeros go to pivot (indices) and basic_z (values), scratch here.
-    Index dense = 0;
+    const Index rows = m - begin;
+    Index lead = 0;
+    if (chol_n > 0 && chol_rows == rows) {
+      lead = std::min(chol_n, n);
+      for (Index r = 0; r < rows && lead > 0; ++r) {
+        const double* a = h->A.row(begin + r).data();  // row-major: contiguous
+        const double* kept = chol_a.row(r).data();
+        if (std::memcmp(a, kept, static_cast<std::size_t>(lead) * sizeof(double)) == 0) continue;
+        Index c = 0;
+        while (c < lead && std::memcmp(a + c, kept + c, sizeof(double)) == 0) ++c;
+        lead = c;
+      }
+    }
+    info.dual_factor_kept = lead;
+    auto l = chol_l.topLeftCorner(n, n);
+    for (Index j = 0; j < n; ++j) {
+      const Index from = std::max(j, lead);
+      l.col(j).segment(from, n - from).setZero();
+    }
+    // G's rows [lead, n), entry by entry: G_ij += a_i a_j over the rows with both nonzero, in
+    // row order. Rows with no nonzero in columns [lead, n) add nothing there. A row's nonzeros
+    // go to pivot (indices) and basic_z (values), scratch here.
     for (Index i = begin; i < m; ++i) {
       const Index sv = simple_var[static_cast<std::size_t>(i)];
-      const double b = lo[i];
       if (sv >= 0) {
-        gram(sv, sv) += simple_coef[i] * simple_coef[i];
-        dual_c[sv] += simple_coef[i] * b;
+        if (sv >= lead) l(sv, sv) += simple_coef[i] * simple_coef[i];
         continue;
       }
       const double* a = h->A.row(i).data();  // row-major: contiguous
-      Index count = 0;
-      for (Index c = 0; c < n; ++c) {
-        const double v = a[c];
-        if (v == 0.0) continue;
+      bool trailing = false;
+      for (Index c = lead; c < n; ++c) trailing = trailing || a[c] != 0.0;
+      if (!trailing) continue;
+      Index count = 0, first_trailing = -1;
+      for (Index c = 0; c < n; ++c) {  // branch-free gather of the nonzeros
+        if (c == lead) first_trailing = count;
         pivot[static_cast<std::size_t>(count)] = c;
-        basic_z[count] = v;
-        ++count;
+        basic_z[count] = a[c];
+        count += a[c] != 0.0 ? 1 : 0;
       }
-      if (4 * count > n) {
-        gathered.row(dense).head(n) = h->A.row(i);
-        dy[dense] = b;
-        ++dense;
-        continue;
-      }
-      for (Index p = 0; p < count; ++p) {
+      for (Index p = 0; p < count; ++p) {  // column pivot[p], rows pivot[q] ≥ lead below it
         const Index cp = pivot[static_cast<std::size_t>(p)];
         const double vp = basic_z[p];
-        dual_c[cp] += vp * b;
-        for (Index q = p; q < count; ++q) gram(pivot[static_cast<std::size_t>(q)], cp) += basic_z[q] * vp;
+        for (Index q = std::max(p, first_trailing); q < count; ++q) {
+          l(pivot[static_cast<std::size_t>(q)], cp) += basic_z[q] * vp;
+        }
       }
     }
-    if (dense > 0) {
-      const auto rows = gathered.topRows(dense).leftCols(n);
-      gram.selfadjointView<Eigen::Lower>().rankUpdate(rows.transpose());
-      dual_c.head(n).noalias() += rows.transpose() * dy.head(dense);
-    }
+    dual_c.head(n).noalias() = h->A.middleRows(begin, rows).transpose() * lo.segment(begin, rows);
     ++info.refactorizations;
-    if (!cholesky_lower(gram, n)) return false;
-    const auto diag = gram.diagonal().cwiseAbs();
+    const bool factored = cholesky_lower(l, n, lead);
+    // Keep what L was computed from (the columns that changed), or nothing.
+    if (factored) {
+      for (Index r = 0; r < rows; ++r) {
+        chol_a.row(r).segment(lead, n - lead) = h->A.row(begin + r).segment(lead, n - lead);
+      }
+      chol_n = n;
+      chol_rows = rows;
+    } else {
+      chol_n = 0;
+      return false;
+    }
+    const auto diag = l.diagonal().cwiseAbs();
     if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
-    const auto lower = gram.triangularView<Eigen::Lower>();
+    const auto lower = l.triangularView<Eigen::Lower>();
     x.head(n) = dual_c.head(n);
     lower.solveInPlace(x.head(n));
     lower.transpose().solveInPlace(x.head(n));
-    // J = L⁻ᵀ column by column: Lᵀ j = e_c by back substitution, j upper triangular; each
-    // entry a dot product with a column of L (contiguous).
-    auto j = Q.topLeftCorner(n, n);
-    j.setZero();
-    for (Index c = 0; c < n; ++c) {
+    // J = L⁻ᵀ column by column from column lead: Lᵀ j = e_c by back substitution, j upper
+    // triangular; each entry a dot product with a column of L (contiguous).
+    auto j = chol_j.topLeftCorner(n, n);
+    for (Index c = lead; c < n; ++c) {
       auto col = j.col(c);
-      col[c] = 1.0 / gram(c, c);
+      col.setZero();
+      col[c] = 1.0 / l(c, c);
       for (Index p = c - 1; p >= 0; --p) {
-        col[p] = -gram.col(p).segment(p + 1, c - p).dot(col.segment(p + 1, c - p)) / gram(p, p);
+        col[p] = -l.col(p).segment(p + 1, c - p).dot(col.segment(p + 1, c - p)) / l(p, p);
       }
     }
+    Q.topLeftCorner(n, n) = j;
     q_identity = false;
     k = 0;
     return true;
@@ -1836,6 +1894,7 @@ void Solver::set_settings(const Settings& settings) {
 }
 
 void Solver::reset() {
+  if (work_) work_->chol_n = 0;  // the dual path's kept factors: a fresh Solver's timing too
   result_.x.setZero();
   result_.violation.setZero();
   result_.level_violation_sq.setZero();

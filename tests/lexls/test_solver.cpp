@@ -25,6 +25,7 @@ namespace {
 
 using oracle::compare_lexicographic;
 using oracle::describe_levels;
+using testing::bitwise_equal;
 using testing::contract_errors;
 using testing::describe;
 using testing::dump;
@@ -528,14 +529,6 @@ TEST(LexlsSolver, WarmStartGivesTheColdOptimum) {
               "cold one beyond 1e-7 at some level\n",
               static_cast<unsigned long long>(count), cold_wrong, cold_iterations, warm_iterations, more_than_cold,
               random_iterations, differ_from_cold);
-}
-
-bool bitwise_equal(const Result& a, const Result& b) {
-  if (a.x.size() != b.x.size() || a.working_set != b.working_set) return false;
-  for (Index i = 0; i < a.x.size(); ++i) {
-    if (std::memcmp(&a.x[i], &b.x[i], sizeof(double)) != 0) return false;
-  }
-  return true;
 }
 
 TEST(LexlsSolver, ResetEqualsFresh) {

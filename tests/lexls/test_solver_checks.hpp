@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -99,5 +100,15 @@ inline std::string contract_errors(const Hierarchy& h, const Result& r) {
 
 /// Per-level values recomputed from x (not the solver's own numbers).
 inline Vector recomputed_levels(const Hierarchy& h, const Result& r) { return oracle::level_violations_sq(h, r.x); }
+
+/// The same x (bit for bit), working set and per-level values (bit for bit).
+inline bool bitwise_equal(const Result& a, const Result& b) {
+  if (a.x.size() != b.x.size() || a.working_set != b.working_set) return false;
+  if (a.level_violation_sq.size() != b.level_violation_sq.size()) return false;
+  const auto same = [](const Vector& u, const Vector& v) {
+    return u.size() == 0 || std::memcmp(u.data(), v.data(), static_cast<std::size_t>(u.size()) * sizeof(double)) == 0;
+  };
+  return same(a.x, b.x) && same(a.level_violation_sq, b.level_violation_sq);
+}
 
 }  // namespace crowdwalk::lexls::testing

@@ -124,6 +124,50 @@ TEST(LexlsSolverData, MpcSequencePassesCertificate) {
   EXPECT_EQ(check_mpc_sequence(dir, level_by_level, "level by level").second, 0);
 }
 
+// Along each strategy's 40 cycles, warm-started from the previous cycle's answer as a controller
+// does: the dual path keeps its factor's 36 jerk columns from one cycle to the next (the
+// receding horizon changes only the footstep columns of the last level), and every answer is
+// bitwise that of a fresh Solver.
+TEST(LexlsSolverData, MpcSequenceKeepsTheJerkColumnsOfTheFactor) {
+  CROWDWALK_REQUIRE_SHARED(dir, "data/mpc-sequence");
+  const auto files = dat_files(dir);
+  ASSERT_EQ(files.size(), 120u);
+  Solver carried;
+  std::map<std::string, Result> previous;
+  int warm = 0, kept = 0, differ = 0;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const Hierarchy h = read_lexls(file).hierarchy;
+    const std::string strategy = strategy_of(file);
+    auto it = previous.find(strategy);
+    if (it == previous.end()) {
+      carried.reset();
+      previous[strategy] = carried.solve(h);
+      EXPECT_EQ(carried.result().info.dual_factor_kept, 0);
+      continue;
+    }
+    const Result before = it->second;
+    const bool same_rows = before.working_set.size() == static_cast<std::size_t>(h.num_rows());
+    const Vector x0 = before.x.size() == h.num_variables() ? before.x : Vector::Zero(h.num_variables());
+    const WarmStart start{x0, same_rows ? std::span<const RowState>(before.working_set) : std::span<const RowState>()};
+    const Result& r = carried.solve(h, start);
+    ++warm;
+    EXPECT_TRUE(r.info.dual_path);
+    EXPECT_EQ(r.info.dual_factor_kept, 36) << "the jerk columns";
+    kept += r.info.dual_factor_kept == 36 ? 1 : 0;
+    Solver fresh;
+    if (!testing::bitwise_equal(r, fresh.solve(h, start)) || r.info.iterations != fresh.result().info.iterations) {
+      ++differ;
+      ADD_FAILURE() << "differs from a fresh Solver's answer";
+    }
+    EXPECT_EQ(fresh.result().info.dual_factor_kept, 0);
+    it->second = r;
+  }
+  EXPECT_EQ(warm, 117);
+  std::printf("[mpc-sequence, kept factors] %d warm solves, %d kept the 36 jerk columns, %d differ from a fresh Solver\n",
+              warm, kept, differ);
+}
+
 TEST(LexlsSolverData, WalkingMpcNoWorseThanStoredSolution) {
   CROWDWALK_REQUIRE_SHARED(file, "data/lexls/walking_mpc_88vars_5levels.dat");
   const LexlsProblem problem = read_lexls(file);

@@ -6,7 +6,9 @@
 // others) and against the solver with the path switched off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,7 @@ namespace {
 
 using oracle::compare_lexicographic;
 using oracle::describe_levels;
+using testing::bitwise_equal;
 using testing::contract_errors;
 using testing::describe;
 using testing::dump;
@@ -31,6 +34,7 @@ constexpr double kTol = oracle::kLevelTolerance;
 constexpr std::uint64_t kFeasibleStream = 2101;
 constexpr std::uint64_t kConflictStream = 2102;
 constexpr std::uint64_t kWarmStream = 2103;
+constexpr std::uint64_t kKeptStream = 2104;
 constexpr double inf = kInfinity;
 
 Settings without_dual() {
@@ -221,6 +225,132 @@ TEST(LexlsSolverDual, WarmStartsGiveTheColdOptimum) {
   std::printf("[dual, warm starts] %llu problems, 3 starts each: %s; iterations cold %ld, warm from the cold "
               "solution %ld\n",
               static_cast<unsigned long long>(count), tally.summary().c_str(), cold_iterations, warm_iterations);
+}
+
+// The leading columns in which two hierarchies' last levels agree bit for bit (0 when their
+// row counts differ): what a Solver that solved `before` can keep of the dual path's factor of
+// G = A_Pᵀ A_P when it solves `after` (Info::dual_factor_kept). Computed here independently.
+Index agreeing_columns(const Hierarchy& before, const Hierarchy& after) {
+  const Index b0 = before.level_begin(before.num_levels() - 1), a0 = after.level_begin(after.num_levels() - 1);
+  const Index rows = before.num_rows() - b0;
+  if (after.num_rows() - a0 != rows) return 0;
+  Index lead = std::min(before.num_variables(), after.num_variables());
+  for (Index r = 0; r < rows; ++r) {
+    for (Index c = 0; c < lead; ++c) {
+      const double u = before.A(b0 + r, c), v = after.A(a0 + r, c);
+      if (std::memcmp(&u, &v, sizeof(double)) != 0) {
+        lead = c;
+        break;
+      }
+    }
+  }
+  return lead;
+}
+
+// A Solver keeps the dual path's factors L and J = L⁻ᵀ for the next solve and recomputes only
+// the trailing columns in which the last level changed (a receding horizon changes the
+// footstep columns, not the jerk ones). Each problem goes through the changes a controller
+// makes: trailing columns of the last level changed (and the rows above moved), a variable
+// added, the first column changed, a row removed. Every answer, cold and warm, must be bitwise
+// that of a fresh Solver, and the columns kept exactly those that agree.
+TEST(LexlsSolverDual, KeptFactorsChangeTheTimeNotTheAnswer) {
+  Solver carried;  // not sized: it grows on the way, and keeps its factors when it does
+  int solves = 0, kept_solves = 0, differ = 0;
+  long kept_columns = 0;
+  const std::uint64_t count = seed_count(60);
+  for (std::uint64_t seed = 0; seed < count; ++seed) {
+    Random rng(derive_seed(kKeptStream, seed));
+    const bool feasible = seed % 3 != 0;
+    const auto spec = seed % 2 == 0 ? testing::small_spec() : testing::large_spec();
+    const Hierarchy prefix = feasible ? testing::planted_feasible(rng, spec).hierarchy : testing::random_hierarchy(rng, spec);
+    const Index n0 = prefix.num_variables();
+    std::vector<Hierarchy> steps{testing::append_equality_level(rng, prefix, 2 * n0, /*p_simple=*/0.2)};
+    const auto last_begin = [](const Hierarchy& h) { return h.level_begin(h.num_levels() - 1); };
+    {  // trailing columns of the last level changed, the bounds above moved
+      Hierarchy h = steps.back();
+      const Index t = 1 + static_cast<Index>(rng.uniform() * static_cast<double>(std::max<Index>(n0 / 3, 1)));
+      for (Index i = last_begin(h); i < h.num_rows(); ++i) {
+        for (Index c = n0 - t; c < n0; ++c) {
+          if (h.A(i, c) != 0.0) h.A(i, c) = rng.normal();
+        }
+      }
+      for (Index i = 0; i < last_begin(h); ++i) {
+        const double shift = rng.normal(0.0, 0.05);
+        if (h.lower[i] != h.upper[i]) {
+          h.lower[i] += shift;
+          h.upper[i] += shift;
+        }
+      }
+      steps.push_back(h);
+    }
+    {  // a variable added: a new last column, zero above, random in the last level
+      const Hierarchy& before = steps.back();
+      std::vector<Index> sizes;
+      for (Index j = 0; j < before.num_levels(); ++j) sizes.push_back(before.level_size(j));
+      Hierarchy h(n0 + 1, sizes);
+      h.A.leftCols(n0) = before.A;
+      for (Index i = last_begin(h); i < h.num_rows(); ++i) h.A(i, n0) = rng.normal();
+      h.lower = before.lower;
+      h.upper = before.upper;
+      steps.push_back(h);
+    }
+    {  // the first column of the last level changed
+      Hierarchy h = steps.back();
+      for (Index i = last_begin(h); i < h.num_rows(); ++i) h.A(i, 0) += 0.5;
+      steps.push_back(h);
+    }
+    {  // a row fewer in the last level
+      const Hierarchy& before = steps.back();
+      std::vector<Index> sizes;
+      for (Index j = 0; j < before.num_levels(); ++j) sizes.push_back(before.level_size(j));
+      sizes.back() -= 1;
+      Hierarchy h(before.num_variables(), sizes);
+      h.A = before.A.topRows(h.num_rows());
+      h.lower = before.lower.head(h.num_rows());
+      h.upper = before.upper.head(h.num_rows());
+      steps.push_back(h);
+    }
+    carried.reset();
+    Result previous;
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+      const Hierarchy& h = steps[k];
+      // The dual path needs at least n rows in the last level (else nothing is factored).
+      const auto eligible = [](const Hierarchy& g) {
+        return g.num_rows() - g.level_begin(g.num_levels() - 1) >= g.num_variables();
+      };
+      const Index expected = k == 0 || !eligible(h) || !eligible(steps[k - 1]) ? 0 : agreeing_columns(steps[k - 1], h);
+      const std::string label = "seed " + std::to_string(seed) + ", step " + std::to_string(k) + " " + describe(h);
+      // Cold, then warm from the previous step's answer when it has the size.
+      const Result cold = carried.solve(h);
+      Solver fresh;
+      ++solves;
+      if (!bitwise_equal(cold, fresh.solve(h)) || cold.info.iterations != fresh.result().info.iterations) {
+        if (++differ <= 5) ADD_FAILURE() << label << ": cold answer differs from a fresh Solver's";
+      }
+      EXPECT_EQ(cold.info.dual_factor_kept, expected) << label;
+      EXPECT_EQ(fresh.result().info.dual_factor_kept, 0) << label;
+      kept_solves += cold.info.dual_factor_kept > 0 ? 1 : 0;
+      kept_columns += cold.info.dual_factor_kept;
+      if (previous.x.size() == h.num_variables()) {
+        const WarmStart warm{previous.x, previous.working_set.size() == static_cast<std::size_t>(h.num_rows())
+                                             ? std::span<const RowState>(previous.working_set)
+                                             : std::span<const RowState>()};
+        const Result& r = carried.solve(h, warm);
+        Solver fresh_warm;
+        ++solves;
+        if (!bitwise_equal(r, fresh_warm.solve(h, warm)) || r.info.iterations != fresh_warm.result().info.iterations) {
+          if (++differ <= 5) ADD_FAILURE() << label << ": warm answer differs from a fresh Solver's";
+        }
+        EXPECT_EQ(r.info.dual_factor_kept, eligible(h) ? h.num_variables() : 0) << label << " (the same problem again)";
+      }
+      previous = cold;
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(kept_solves, static_cast<int>(count));  // steps 1 and 2 keep columns
+  std::printf("[dual, kept factors] %llu problems, %d solves, %d differ from a fresh Solver; %d cold solves kept "
+              "columns (%ld in all)\n",
+              static_cast<unsigned long long>(count), solves, differ, kept_solves, kept_columns);
 }
 
 // Hand-solved cases, one per branch of the path.
