@@ -51,41 +51,60 @@ void Hierarchy::set_row(Index row, const Eigen::Ref<const Vector>& a, double lo,
   upper[row] = up;
 }
 
-void Hierarchy::validate() const {
+namespace {
+
+// "Hierarchy: level j, row r (row i overall)". Messages are built only on failure: validation
+// runs inside every solve(), which must not allocate.
+std::string where(const Hierarchy& h, Index i) {
+  const Index j = h.level_of_row(i);
+  return "Hierarchy: level " + std::to_string(j) + ", row " + std::to_string(i - h.level_begin(j)) + " (row " +
+         std::to_string(i) + " overall)";
+}
+
+}  // namespace
+
+void Hierarchy::check_layout() const {
   const Index m = num_rows();
-  // Messages are built only on failure: validate() runs inside every solve(), which must not allocate.
   if (level_offsets_.empty() || level_offsets_.front() != 0 || level_offsets_.back() != m) {
     throw InvalidInput("Hierarchy: level offsets do not cover the " + std::to_string(m) + " rows");
   }
   require_size("Hierarchy: size of lower", lower.size(), m);
   require_size("Hierarchy: size of upper", upper.size(), m);
+}
+
+void Hierarchy::check_bounds(Index i) const {
+  if (std::isnan(lower[i]) || std::isnan(upper[i])) {
+    throw InvalidInput(where(*this, i) + ": expected bounds that are numbers or ±inf, got [" + format_double(lower[i]) +
+                       ", " + format_double(upper[i]) + "]");
+  }
+  if (lower[i] > upper[i]) {
+    throw InvalidInput(where(*this, i) + ": expected lower <= upper, got lower " + format_double(lower[i]) +
+                       " > upper " + format_double(upper[i]));
+  }
+  if (lower[i] == upper[i] && std::isinf(lower[i])) {
+    throw InvalidInput(where(*this, i) + ": an equality row needs a finite value, got " + format_double(lower[i]));
+  }
+}
+
+void Hierarchy::validate_bounds() const {
+  check_layout();
+  for (Index i = 0; i < num_rows(); ++i) check_bounds(i);
+}
+
+void Hierarchy::validate() const {
+  check_layout();
   // One vectorized pass: x·0 is 0 for every finite x and NaN for ±inf and NaN.
   const bool coefficients_finite = (A.array() * 0.0).sum() == 0.0;
-  for (Index j = 0; j < num_levels(); ++j) {
-    for (Index i = level_begin(j); i < level_end(j); ++i) {
-      const auto where = [&] {
-        return "Hierarchy: level " + std::to_string(j) + ", row " + std::to_string(i - level_begin(j)) + " (row " +
-               std::to_string(i) + " overall)";
-      };
-      // The whole-matrix check below is vectorized; the scan runs only to name the entry.
-      for (Index c = 0; !coefficients_finite && c < A.cols(); ++c) {
-        if (!std::isfinite(A(i, c))) {
-          throw InvalidInput(where() + ", column " + std::to_string(c) + ": expected a finite coefficient, got " +
-                             format_double(A(i, c)));
-        }
-      }
-      if (std::isnan(lower[i]) || std::isnan(upper[i])) {
-        throw InvalidInput(where() + ": expected bounds that are numbers or ±inf, got [" + format_double(lower[i]) +
-                           ", " + format_double(upper[i]) + "]");
-      }
-      if (lower[i] > upper[i]) {
-        throw InvalidInput(where() + ": expected lower <= upper, got lower " + format_double(lower[i]) + " > upper " +
-                           format_double(upper[i]));
-      }
-      if (lower[i] == upper[i] && std::isinf(lower[i])) {
-        throw InvalidInput(where() + ": an equality row needs a finite value, got " + format_double(lower[i]));
+  for (Index i = 0; i < num_rows(); ++i) {
+    // The whole-matrix check above is vectorized; the scan runs only to name the entry (the
+    // first bad row is reported, its entries before its bounds).
+    for (Index c = 0; !coefficients_finite && c < A.cols(); ++c) {
+      if (!std::isfinite(A(i, c))) {
+        throw InvalidInput(where(*this, i) + ", column " + std::to_string(c) + ": expected a finite coefficient, got " +
+                           format_double(A(i, c)));
       }
     }
+    check_bounds(i);
   }
 }
 

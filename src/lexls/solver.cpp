@@ -83,22 +83,21 @@ struct Givens {
 // not positive.
 //
 // With lead > 0, the leading lead × lead block already holds L₁₁ (of an identical G₁₁) and
-// only rows [lead, size) are computed: L₂₁ and L₂₂. Each entry goes through the same operations
-// in the same order as in the full factorization (a sequence of axpys, then one division), so
-// the result is bitwise that of factoring from scratch (dual_factor's cache relies on it).
+// only rows [lead, size) are computed: L₂₁ row by row (L₁₁ ℓᵢ = gᵢ by forward substitution,
+// axpys down the columns of L₁₁, in `scratch`), then L₂₂. Each entry of L goes through the
+// same sequence of operations as in the full factorization (its updates in column order, then
+// one division; skipping a zero product changes at most the sign of a zero), so the result is
+// that of factoring from scratch, bit for bit (dual_factor's kept factors rely on it).
 template <class Block>
-bool cholesky_lower(Block& g, Index size, Index lead = 0) {
-  // L₂₁ (rows [lead, size) of the first lead columns) row by row: few rows, and a column
-  // axpy of that length costs more to set up than to run.
+bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch) {
   for (Index i = lead; i < size; ++i) {
-    for (Index j = 0; j < lead; ++j) {
-      double s = g(i, j);
-      for (Index p = 0; p < j; ++p) {
-        const double ljp = g(j, p);
-        if (ljp != 0.0) s -= ljp * g(i, p);
-      }
-      g(i, j) = s / g(j, j);
+    auto l = scratch.head(lead);
+    l = g.row(i).head(lead).transpose();
+    for (Index p = 0; p < lead; ++p) {
+      l[p] /= g(p, p);
+      if (l[p] != 0.0) l.segment(p + 1, lead - p - 1) -= l[p] * g.col(p).segment(p + 1, lead - p - 1);
     }
+    g.row(i).head(lead) = l.transpose();
   }
   for (Index j = lead; j < size; ++j) {
     auto col = g.col(j).segment(j, size - j);
@@ -1523,7 +1522,7 @@ struct Solver::Workspace {
     }
     dual_c.head(n).noalias() = h->A.middleRows(begin, rows).transpose() * lo.segment(begin, rows);
     ++info.refactorizations;
-    const bool factored = cholesky_lower(l, n, lead);
+    const bool factored = cholesky_lower(l, n, lead, d);
     // Keep what L was computed from (the columns that changed), or nothing.
     if (factored) {
       for (Index r = 0; r < rows; ++r) {
@@ -1541,16 +1540,20 @@ struct Solver::Workspace {
     x.head(n) = dual_c.head(n);
     lower.solveInPlace(x.head(n));
     lower.transpose().solveInPlace(x.head(n));
-    // J = L⁻ᵀ column by column from column lead: Lᵀ j = e_c by back substitution, j upper
-    // triangular; each entry a dot product with a column of L (contiguous).
+    // J = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
+    //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
+    // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
+    // kept: computed by the same operations from the same L₁₁.
     auto j = chol_j.topLeftCorner(n, n);
-    for (Index c = lead; c < n; ++c) {
-      auto col = j.col(c);
+    for (Index i = lead; i < n; ++i) {
+      auto col = j.col(i);
       col.setZero();
-      col[c] = 1.0 / l(c, c);
-      for (Index p = c - 1; p >= 0; --p) {
-        col[p] = -l.col(p).segment(p + 1, c - p).dot(col.segment(p + 1, c - p)) / l(p, p);
+      col[i] = 1.0;
+      for (Index q = 0; q < i; ++q) {
+        const double liq = l(i, q);
+        if (liq != 0.0) col.head(q + 1) -= liq * j.col(q).head(q + 1);
       }
+      col.head(i + 1) /= l(i, i);
     }
     Q.topLeftCorner(n, n) = j;
     q_identity = false;
@@ -1903,12 +1906,12 @@ void Solver::reset() {
 }
 
 const Result& Solver::solve(const Hierarchy& hierarchy) {
-  hierarchy.validate();
+  hierarchy.validate_bounds();  // A's entries: in solve_impl's pass over the rows
   return solve_impl(hierarchy, nullptr, {});
 }
 
 const Result& Solver::solve(const Hierarchy& hierarchy, const WarmStart& warm) {
-  hierarchy.validate();
+  hierarchy.validate_bounds();  // A's entries: in solve_impl's pass over the rows
   require_size("lexls::Solver::solve: warm start x", warm.x.size(), hierarchy.num_variables());
   require_all_finite("lexls::Solver::solve: warm start x", warm.x);
   if (!warm.working_set.empty()) {
@@ -1941,10 +1944,14 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.skip_least_norm = false;
 
   // Per-row data: norms (vectorized), single-variable rows (a scan that stops at a row's second
-  // nonzero, which dense rows reach within a few entries), effective bounds.
+  // nonzero, which dense rows reach within a few entries), effective bounds. A non-finite
+  // entry makes its row's norm NaN or ∞; validate() then names it (and throws), or finds that a
+  // finite row overflowed.
+  bool norms_finite = true;
   for (Index i = 0; i < m; ++i) {
     const auto row = hierarchy.A.row(i);
     ws.row_norm[i] = row.norm();
+    norms_finite = norms_finite && std::isfinite(ws.row_norm[i]);
     const double* entries = row.data();
     Index var = -1;
     for (Index c = 0; c < n; ++c) {
@@ -1958,6 +1965,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     ws.simple_var[static_cast<std::size_t>(i)] = var;
     ws.simple_coef[i] = var >= 0 ? hierarchy.A(i, var) : 0.0;
   }
+  if (!norms_finite) hierarchy.validate();
   ws.lo.head(m) = hierarchy.lower;
   ws.up.head(m) = hierarchy.upper;
   ws.start(x0);

@@ -622,6 +622,14 @@ TEST(LexlsSolver, ErrorMessages) {
   nan_a.A(2, 1) = std::nan("");
   EXPECT_EQ(message_of([&] { (void)solver.solve(nan_a); }),
             "Hierarchy: level 1, row 0 (row 2 overall), column 1: expected a finite coefficient, got nan");
+  // The solver checks A's entries in its own pass over the rows (their norms): same messages.
+  Hierarchy inf_a = h;
+  inf_a.A(0, 2) = -kInfinity;
+  EXPECT_EQ(message_of([&] { (void)solver.solve(inf_a, WarmStart{Vector::Zero(3), {}}); }),
+            "Hierarchy: level 0, row 0 (row 0 overall), column 2: expected a finite coefficient, got -inf");
+  Hierarchy huge = h;  // finite entries whose squared norm overflows: valid input
+  huge.A.row(0).setConstant(1e200);
+  EXPECT_EQ(message_of([&] { (void)solver.solve(huge); }), "no exception");
   Hierarchy inf_eq = h;
   inf_eq.lower[2] = inf_eq.upper[2] = kInfinity;
   EXPECT_EQ(message_of([&] { (void)solver.solve(inf_eq); }),

@@ -46,12 +46,18 @@ class Hierarchy {
   /// Throws crowdwalk::InvalidInput, naming level and row, if a size is inconsistent, an entry
   /// of A or a bound is NaN, an entry of A is infinite, lower > upper, or lower = upper = ±∞.
   void validate() const;
+  /// validate() without the check of A's entries: the layout, the sizes and the bounds. For a
+  /// caller that reads every entry of A anyway and calls validate() when one is not finite (the
+  /// solver does, in its pass over the rows for their norms).
+  void validate_bounds() const;
 
   RowMatrix A;    ///< (m × n) stacked rows a_i
   Vector lower;   ///< (m) lower bounds, −∞ allowed
   Vector upper;   ///< (m) upper bounds, +∞ allowed
 
  private:
+  void check_layout() const;         // offsets cover the rows, bounds have m entries
+  void check_bounds(Index i) const;  // row i's bounds
   std::vector<Index> level_offsets_{0};
 };
 
