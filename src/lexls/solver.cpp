@@ -153,6 +153,7 @@ struct Solver::Workspace {
   Matrix chol_j;                   // (n × n) J = L⁻ᵀ (upper triangle; zero below, always)
   RowMatrix chol_a;                // (m × n) the last level's rows they were computed from
   Index chol_n = 0, chol_rows = 0; // their size; chol_n = 0: nothing kept
+  bool y_at_x = false;             // y = A x at the final x (set by dual_refine; start clears it)
   bool r_valid = false;
   bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
   bool skip_least_norm = false;
@@ -242,6 +243,7 @@ struct Solver::Workspace {
   // path): x = x0 (or 0), no active row, Q = I, every row pending.
   void start(const Eigen::Ref<const Vector>* x0) {
     k = 0;
+    y_at_x = false;
     updates_since_refactor = 0;
     r_valid = false;
     Q.topLeftCorner(n, n).setIdentity();
@@ -1792,9 +1794,10 @@ struct Solver::Workspace {
     dx.head(n).noalias() += Q.leftCols(k).topRows(n) * mu.head(k);
     x.head(n) += dx.head(n);
     if (!x.head(n).allFinite()) return false;
+    // Every row at the final x, in one product: the checks below, and the result (y_at_x).
+    y.head(m).noalias() = h->A * x.head(n);
     // Multipliers from x: T λ = J₁ᵀ (G x − c) = J₁ᵀ A_Pᵀ v.
-    dy.segment(top_end, count).noalias() = a_last * x.head(n);
-    dy.segment(top_end, count) -= lo.segment(top_end, count);
+    dy.segment(top_end, count) = y.segment(top_end, count) - lo.segment(top_end, count);
     double dual_scale = 0.0;
     for (Index i = top_end; i < m; ++i) dual_scale = std::max(dual_scale, std::abs(dy[i]) * row_norm[i]);
     g.head(n).noalias() = a_last.transpose() * dy.segment(top_end, count);
@@ -1807,11 +1810,11 @@ struct Solver::Workspace {
       if (st != Row::kHardLower && st != Row::kHardUpper) continue;
       if (dual_lambda[c] * row_norm[row] < -dual_tol) return false;
     }
-    y.head(top_end).noalias() = h->A.topRows(top_end) * x.head(n);
     for (Index i = 0; i < top_end; ++i) {
       const double tol = feas_tol(i);
       if (y[i] < lo[i] - tol || y[i] > up[i] + tol) return false;
     }
+    y_at_x = true;
     return true;
   }
 
@@ -2028,13 +2031,13 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   }
   ws.info.free_dimension = ws.skip_least_norm ? 0 : ws.r();
 
-  // Result: x, violations from a fresh A x, working set.
+  // Result: x, violations from a fresh A x (computed here, or by the dual path's final checks at this x), working set.
   result_.x.resize(n);
   result_.x = ws.x.head(n);
   result_.violation.resize(m);
   result_.level_violation_sq.resize(levels);
   result_.working_set.resize(static_cast<std::size_t>(m));
-  ws.y.head(m).noalias() = hierarchy.A * ws.x.head(n);
+  if (!ws.y_at_x) ws.y.head(m).noalias() = hierarchy.A * ws.x.head(n);
   for (Index j = 0; j < levels; ++j) {
     double sum = 0.0;
     for (Index i = hierarchy.level_begin(j); i < hierarchy.level_end(j); ++i) {
