@@ -148,6 +148,7 @@ struct Solver::Workspace {
   Vector d, z, w, g, mu;           // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
   Vector dual_c, dual_lambda, dual_r;  // (n) each, the dual path's c = A_Pᵀ b_P, multipliers
                                        // (one per column of T) and dual step direction
+  Vector dual_uc, dual_u;          // (n) each: ũ_c = L⁻¹ c, and a vector of u-space (dual_project)
   // The dual path's factors of G = A_Pᵀ A_P, kept from one solve to the next (dual_factor):
   Matrix chol_l;                   // (n × n) L (lower triangle)
   Matrix chol_j;                   // (n × n) J = L⁻ᵀ (upper triangle; zero below, always)
@@ -179,6 +180,7 @@ struct Solver::Workspace {
   static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
   static constexpr double kNormalConditioning = 1e-4;   // see cholesky_r
   static constexpr double kBulkDropFraction = 0.5;      // see iterate (hard drops, warm)
+  static constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see dual_project
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
 
@@ -228,6 +230,8 @@ struct Solver::Workspace {
     dual_c.resize(cap_n);
     dual_lambda.resize(cap_n);
     dual_r.resize(cap_n);
+    dual_uc.resize(cap_n);
+    dual_u.resize(cap_n);
     // The dual path's kept factors survive a change of capacity that still holds them (their
     // values are copied; the answer does not depend on where they are stored).
     if (chol_n > cap_n || chol_rows > cap_m) chol_n = chol_rows = 0;
@@ -1443,10 +1447,15 @@ struct Solver::Workspace {
   // optimal violation is zero). The QP is solved by the dual active-set method of Goldfarb and
   // Idnani (1983): from the unconstrained minimum, the most violated constraint joins at each
   // step, active ones leave when their multipliers would turn negative. In the coordinates
-  // u = Lᵀ x (G = L Lᵀ) the objective is a distance, so the only factors are Q (holding
-  // J = L⁻ᵀ Q̂, Q̂ orthogonal) and T (J₁ᵀ N = T, N the signed normals of the active rows),
-  // updated by dual_append (one reflection) and hard_remove as in the primal method; no level
-  // factor R to carry. A constraint that cannot join (dependent on the active ones, none of
+  // u = Lᵀ x (G = L Lᵀ) the objective is a distance, ½‖u − ũ_c‖², and a row's normal n becomes
+  // ũ = L⁻¹ n = J₀ᵀ n (J₀ = L⁻ᵀ, kept by dual_factor). The only factors are an orthonormal basis
+  // Q̂₁ of the active rows' ũ (the first k columns of Q) and T (Q̂₁ᵀ L⁻¹ N = T, N the signed
+  // normals of the active rows): a row joins by one Gram-Schmidt step against Q̂₁ (dual_project,
+  // dual_append), leaves by hard_remove's rotations as in the primal method, and x-space
+  // directions are J₀ times u-space ones. That is Goldfarb and Idnani's J = L⁻ᵀ Q̂ with only its
+  // active columns J₁ = J₀ Q̂₁ represented: J₂ J₂ᵀ = J₀ (I − Q̂₁ Q̂₁ᵀ) J₀ᵀ needs no basis of the
+  // free space, whose update (a reflection of n × (n − k) entries per row) cost more than the
+  // rest of a warm solve. No level factor R to carry. A constraint that cannot join (dependent on the active ones, none of
   // which can give way) proves the rows above inconsistent: the path is abandoned and the
   // hierarchy solved level by level. So is any run that ends without passing the final checks.
 
@@ -1538,10 +1547,6 @@ struct Solver::Workspace {
     }
     const auto diag = l.diagonal().cwiseAbs();
     if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
-    const auto lower = l.triangularView<Eigen::Lower>();
-    x.head(n) = dual_c.head(n);
-    lower.solveInPlace(x.head(n));
-    lower.transpose().solveInPlace(x.head(n));
     // J = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
     //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
     // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
@@ -1557,8 +1562,10 @@ struct Solver::Workspace {
       }
       col.head(i + 1) /= l(i, i);
     }
-    Q.topLeftCorner(n, n) = j;
-    q_identity = false;
+    // The unconstrained minimum, in u = Lᵀx: ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
+    dual_uc.head(n).noalias() = j.transpose().triangularView<Eigen::Lower>() * dual_c.head(n);
+    x.head(n).noalias() = j.triangularView<Eigen::Upper>() * dual_uc.head(n);
+    q_identity = false;  // Q holds the active basis Q̂₁ from here on
     k = 0;
     return true;
   }
@@ -1603,27 +1610,46 @@ struct Solver::Workspace {
     return dual_refine(top_end);
   }
 
-  // Row i joins the active set, w = Jᵀ n (its signed normal) in w: one Householder reflection
-  // of J's free columns maps w's free part onto its first entry (4 n r flops, against 6 n r for
-  // hard_add's Givens sweep: the dual path has no level factor R whose structure
-  // would need the rotations one at a time). False when n is dependent on the active rows
-  // (free part below rank_tolerance × scale).
-  bool dual_append(Index i, double scale) {
-    const Index rr = r();
-    if (rr == 0) return false;
-    const auto w2 = w.segment(k, rr);
-    const double norm = w2.norm();
-    if (!(norm > settings->rank_tolerance * std::max(scale, 1e-300))) return false;
-    const double alpha = w2[0] > 0.0 ? -norm : norm;
-    auto v = house.head(rr);
-    v = w2;
-    v[0] -= alpha;
-    const double v_sq = v.squaredNorm();
-    auto j2 = Q.block(0, k, n, rr);
-    g.head(n).noalias() = j2 * v;
-    j2.noalias() -= (2.0 / v_sq) * g.head(n) * v.transpose();
+  // ũ = L⁻¹ n for row p's signed normal n = sign · a_p, split along the active basis:
+  // w.head(k) = Q̂₁ᵀ ũ and dual_u = ũ − Q̂₁ Q̂₁ᵀ ũ (its part outside the active span), by
+  // classical Gram-Schmidt with a second pass when the first cancels more than 1 − 1/√2 of ũ
+  // (the criterion of Daniel, Gragg, Kaufman and Stewart, 1976: twice is enough). Returns ‖ũ‖.
+  double dual_project(Index p, double sign) {
+    auto u = dual_u.head(n);
+    const auto j0 = chol_j.topLeftCorner(n, n);
+    const Index sv = simple_var[static_cast<std::size_t>(p)];
+    if (sv >= 0) {
+      u = (sign * simple_coef[p]) * j0.row(sv).transpose();  // L⁻¹ e_sv = row sv of J₀
+    } else {
+      u.noalias() = j0.transpose().triangularView<Eigen::Lower>() * h->A.row(p).transpose();
+      if (sign < 0.0) u = -u;
+    }
+    const double norm = u.norm();
+    if (k == 0) return norm;
+    const auto q1 = Q.topLeftCorner(n, k);
+    auto w1 = w.head(k);
+    w1.noalias() = q1.transpose() * u;
+    u.noalias() -= q1 * w1;
+    if (u.norm() < kReorthogonalize * norm) {
+      auto again = g.head(k);
+      again.noalias() = q1.transpose() * u;
+      u.noalias() -= q1 * again;
+      w1 += again;
+    }
+    return norm;
+  }
+
+  // Row i joins the active set with the split of its normal that dual_project left in w and
+  // dual_u: Q̂₁ gains the column dual_u / ‖dual_u‖ and T the column [w₁; ‖dual_u‖] (so that
+  // Q̂₁ᵀ L⁻¹ N = T still). False when the normal is dependent on the active rows (‖dual_u‖ at
+  // most rank_tolerance × ‖ũ‖) or no freedom is left.
+  bool dual_append(Index i, double norm) {
+    if (k >= n) return false;
+    const double rho = dual_u.head(n).norm();
+    if (!(rho > settings->rank_tolerance * std::max(norm, 1e-300))) return false;
+    Q.col(k).head(n) = dual_u.head(n) / rho;
     T.col(k).head(k) = w.head(k);
-    T(k, k) = alpha;
+    T(k, k) = rho;
     active_row[static_cast<std::size_t>(k)] = i;
     ++k;
     ++updates_since_refactor;
@@ -1647,9 +1673,8 @@ struct Solver::Workspace {
       const bool upper = gs == RowState::kUpper;
       if (!upper && gs != RowState::kLower) continue;
       if (!std::isfinite(upper ? up[i] : lo[i])) continue;
-      project_row(i);
-      if (upper) w.head(n) *= -1.0;
-      if (dual_append(i, w.head(n).norm())) {
+      const double norm = dual_project(i, upper ? -1.0 : 1.0);
+      if (dual_append(i, norm)) {
         status[static_cast<std::size_t>(i)] = upper ? Row::kHardUpper : Row::kHardLower;
       }
     }
@@ -1686,13 +1711,13 @@ struct Solver::Workspace {
   void dual_point() {
     for (Index c = 0; c < k; ++c) mu[c] = dual_bound(c);
     T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
-    dual_lambda.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * dual_c.head(n);
+    const auto q1 = Q.topLeftCorner(n, k);
+    dual_lambda.head(k).noalias() = q1.transpose() * dual_uc.head(n);
     dual_lambda.head(k) = mu.head(k) - dual_lambda.head(k);
+    dual_u.head(n) = dual_uc.head(n);
+    dual_u.head(n).noalias() += q1 * dual_lambda.head(k);  // u = ũ_c + Q̂₁ (T⁻ᵀ b − Q̂₁ᵀ ũ_c)
+    x.head(n).noalias() = chol_j.topLeftCorner(n, n).triangularView<Eigen::Upper>() * dual_u.head(n);
     T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
-    const Index rr = r();
-    z.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * dual_c.head(n);
-    x.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
-    x.head(n).noalias() += Q.leftCols(k).topRows(n) * mu.head(k);
   }
 
   // Row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign × the
@@ -1709,12 +1734,10 @@ struct Solver::Workspace {
     double lambda_p = 0.0;
     for (;;) {
       if (info.iterations >= iteration_limit) return false;
-      project_row(p);  // w = Jᵀ a_p
-      w.head(n) *= sign;
-      const Index rr = r();
-      const double w_norm = w.head(n).norm();
-      const double free_sq = rr > 0 ? w.segment(k, rr).squaredNorm() : 0.0;
-      const bool dependent = !(std::sqrt(free_sq) > settings->rank_tolerance * std::max(w_norm, 1e-300));
+      const double u_norm = dual_project(p, sign);  // w₁ = Q̂₁ᵀ ũ, dual_u = the free part of ũ
+      const double free_norm = dual_u.head(n).norm();
+      const double free_sq = free_norm * free_norm;
+      const bool dependent = k >= n || !(free_norm > settings->rank_tolerance * std::max(u_norm, 1e-300));
       const double slack = sign * row_dot(p, x) - bound;  // < 0: not met yet (an inequality)
       if (dependent && equality) {
         if (!(std::abs(slack) <= feas_tol(p))) return false;
@@ -1737,15 +1760,15 @@ struct Solver::Workspace {
       const double t_full = dependent ? kInfinity : (equality ? -slack : std::max(-slack, 0.0)) / free_sq;
       const double t = std::min(t_partial, t_full);
       if (!std::isfinite(t)) return false;  // nothing gives way: inconsistent
-      if (!dependent) {
-        dx.head(n).noalias() = Q.block(0, k, n, rr) * w.segment(k, rr);  // z = J₂ J₂ᵀ n
+      if (!dependent) {  // z = J₂ J₂ᵀ n = L⁻ᵀ (ũ − Q̂₁ Q̂₁ᵀ ũ) = J₀ dual_u
+        dx.head(n).noalias() = chol_j.topLeftCorner(n, n).triangularView<Eigen::Upper>() * dual_u.head(n);
         x.head(n) += t * dx.head(n);
       }
       dual_lambda.head(k) -= t * dual_r.head(k);
       lambda_p += t;
       ++info.iterations;
       if (t_full <= t_partial) {
-        if (!dual_append(p, w_norm)) return false;
+        if (!dual_append(p, u_norm)) return false;
         status[static_cast<std::size_t>(p)] =
             equality ? Row::kHardEquality : (sign < 0.0 ? Row::kHardUpper : Row::kHardLower);
         dual_lambda[k - 1] = lambda_p;
@@ -1788,10 +1811,14 @@ struct Solver::Workspace {
       mu[c] = dual_bound(c) - sgn * row_dot(row, x);
     }
     T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
-    const Index rr = r();
-    z.head(rr).noalias() = Q.block(0, k, n, rr).transpose() * g.head(n);
-    dx.head(n).noalias() = Q.block(0, k, n, rr) * z.head(rr);
-    dx.head(n).noalias() += Q.leftCols(k).topRows(n) * mu.head(k);
+    // Δx = J₀ (ρ + Q̂₁ (T⁻ᵀ r₂ − Q̂₁ᵀ ρ)), ρ = J₀ᵀ r₁.
+    const auto j0 = chol_j.topLeftCorner(n, n);
+    const auto q1 = Q.topLeftCorner(n, k);
+    dual_u.head(n).noalias() = j0.transpose().triangularView<Eigen::Lower>() * g.head(n);
+    z.head(k).noalias() = q1.transpose() * dual_u.head(n);
+    mu.head(k) -= z.head(k);
+    dual_u.head(n).noalias() += q1 * mu.head(k);
+    dx.head(n).noalias() = j0.triangularView<Eigen::Upper>() * dual_u.head(n);
     x.head(n) += dx.head(n);
     if (!x.head(n).allFinite()) return false;
     // Every row at the final x, in one product: the checks below, and the result (y_at_x).
@@ -1801,7 +1828,8 @@ struct Solver::Workspace {
     double dual_scale = 0.0;
     for (Index i = top_end; i < m; ++i) dual_scale = std::max(dual_scale, std::abs(dy[i]) * row_norm[i]);
     g.head(n).noalias() = a_last.transpose() * dy.segment(top_end, count);
-    dual_lambda.head(k).noalias() = Q.leftCols(k).topRows(n).transpose() * g.head(n);
+    dual_u.head(n).noalias() = chol_j.topLeftCorner(n, n).transpose().triangularView<Eigen::Lower>() * g.head(n);
+    dual_lambda.head(k).noalias() = Q.topLeftCorner(n, k).transpose() * dual_u.head(n);
     T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
     const double dual_tol = settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
     for (Index c = 0; c < k; ++c) {
