@@ -1563,8 +1563,8 @@ struct Solver::Workspace {
       col.head(i + 1) /= l(i, i);
     }
     // The unconstrained minimum, in u = Lᵀx: ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
-    dual_uc.head(n).noalias() = j.transpose().triangularView<Eigen::Lower>() * dual_c.head(n);
-    x.head(n).noalias() = j.triangularView<Eigen::Upper>() * dual_uc.head(n);
+    to_u(dual_c.head(n), dual_uc.head(n));
+    to_x(dual_uc.head(n), x.head(n));
     q_identity = false;  // Q holds the active basis Q̂₁ from here on
     k = 0;
     return true;
@@ -1610,18 +1610,28 @@ struct Solver::Workspace {
     return dual_refine(top_end);
   }
 
+  // Between the dual path's coordinates u = Lᵀx and x: ũ = L⁻¹ v = J₀ᵀ v maps a normal or a
+  // gradient v to u-space, x = L⁻ᵀ u = J₀ u a point or direction back (J₀ = L⁻ᵀ, upper).
+  template <class In, class Out>
+  void to_u(const In& v, Out&& out) const {
+    out.noalias() = chol_j.topLeftCorner(n, n).transpose().triangularView<Eigen::Lower>() * v;
+  }
+  template <class In, class Out>
+  void to_x(const In& u, Out&& out) const {
+    out.noalias() = chol_j.topLeftCorner(n, n).triangularView<Eigen::Upper>() * u;
+  }
+
   // ũ = L⁻¹ n for row p's signed normal n = sign · a_p, split along the active basis:
   // w.head(k) = Q̂₁ᵀ ũ and dual_u = ũ − Q̂₁ Q̂₁ᵀ ũ (its part outside the active span), by
   // classical Gram-Schmidt with a second pass when the first cancels more than 1 − 1/√2 of ũ
   // (the criterion of Daniel, Gragg, Kaufman and Stewart, 1976: twice is enough). Returns ‖ũ‖.
   double dual_project(Index p, double sign) {
     auto u = dual_u.head(n);
-    const auto j0 = chol_j.topLeftCorner(n, n);
     const Index sv = simple_var[static_cast<std::size_t>(p)];
     if (sv >= 0) {
-      u = (sign * simple_coef[p]) * j0.row(sv).transpose();  // L⁻¹ e_sv = row sv of J₀
+      u = (sign * simple_coef[p]) * chol_j.row(sv).head(n).transpose();  // L⁻¹ e_sv = row sv of J₀
     } else {
-      u.noalias() = j0.transpose().triangularView<Eigen::Lower>() * h->A.row(p).transpose();
+      to_u(h->A.row(p).transpose(), u);
       if (sign < 0.0) u = -u;
     }
     const double norm = u.norm();
@@ -1716,7 +1726,7 @@ struct Solver::Workspace {
     dual_lambda.head(k) = mu.head(k) - dual_lambda.head(k);
     dual_u.head(n) = dual_uc.head(n);
     dual_u.head(n).noalias() += q1 * dual_lambda.head(k);  // u = ũ_c + Q̂₁ (T⁻ᵀ b − Q̂₁ᵀ ũ_c)
-    x.head(n).noalias() = chol_j.topLeftCorner(n, n).triangularView<Eigen::Upper>() * dual_u.head(n);
+    to_x(dual_u.head(n), x.head(n));
     T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
   }
 
@@ -1761,7 +1771,7 @@ struct Solver::Workspace {
       const double t = std::min(t_partial, t_full);
       if (!std::isfinite(t)) return false;  // nothing gives way: inconsistent
       if (!dependent) {  // z = J₂ J₂ᵀ n = L⁻ᵀ (ũ − Q̂₁ Q̂₁ᵀ ũ) = J₀ dual_u
-        dx.head(n).noalias() = chol_j.topLeftCorner(n, n).triangularView<Eigen::Upper>() * dual_u.head(n);
+        to_x(dual_u.head(n), dx.head(n));
         x.head(n) += t * dx.head(n);
       }
       dual_lambda.head(k) -= t * dual_r.head(k);
@@ -1812,13 +1822,12 @@ struct Solver::Workspace {
     }
     T.topLeftCorner(k, k).transpose().triangularView<Eigen::Lower>().solveInPlace(mu.head(k));
     // Δx = J₀ (ρ + Q̂₁ (T⁻ᵀ r₂ − Q̂₁ᵀ ρ)), ρ = J₀ᵀ r₁.
-    const auto j0 = chol_j.topLeftCorner(n, n);
     const auto q1 = Q.topLeftCorner(n, k);
-    dual_u.head(n).noalias() = j0.transpose().triangularView<Eigen::Lower>() * g.head(n);
+    to_u(g.head(n), dual_u.head(n));
     z.head(k).noalias() = q1.transpose() * dual_u.head(n);
     mu.head(k) -= z.head(k);
     dual_u.head(n).noalias() += q1 * mu.head(k);
-    dx.head(n).noalias() = j0.triangularView<Eigen::Upper>() * dual_u.head(n);
+    to_x(dual_u.head(n), dx.head(n));
     x.head(n) += dx.head(n);
     if (!x.head(n).allFinite()) return false;
     // Every row at the final x, in one product: the checks below, and the result (y_at_x).
@@ -1828,7 +1837,7 @@ struct Solver::Workspace {
     double dual_scale = 0.0;
     for (Index i = top_end; i < m; ++i) dual_scale = std::max(dual_scale, std::abs(dy[i]) * row_norm[i]);
     g.head(n).noalias() = a_last.transpose() * dy.segment(top_end, count);
-    dual_u.head(n).noalias() = chol_j.topLeftCorner(n, n).transpose().triangularView<Eigen::Lower>() * g.head(n);
+    to_u(g.head(n), dual_u.head(n));
     dual_lambda.head(k).noalias() = Q.topLeftCorner(n, k).transpose() * dual_u.head(n);
     T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
     const double dual_tol = settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
