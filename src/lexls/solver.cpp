@@ -151,7 +151,7 @@ struct Solver::Workspace {
   Vector dual_uc, dual_u;          // (n) each: ũ_c = L⁻¹ c, and a vector of u-space (dual_project)
   // The dual path's factors of G = A_Pᵀ A_P, kept from one solve to the next (dual_factor):
   Matrix chol_l;                   // (n × n) L (lower triangle)
-  Matrix chol_j;                   // (n × n) J = L⁻ᵀ (upper triangle; zero below, always)
+  Matrix chol_j;                   // (n × n) J₀ = L⁻ᵀ (upper triangle; zero below, always)
   RowMatrix chol_a;                // (m × n) the last level's rows they were computed from
   Index chol_n = 0, chol_rows = 0; // their size; chol_n = 0: nothing kept
   bool y_at_x = false;             // y = A x at the final x (set by dual_refine; start clears it)
@@ -1470,18 +1470,19 @@ struct Solver::Workspace {
     return true;
   }
 
-  // G = A_Pᵀ A_P = L Lᵀ, dual_c = A_Pᵀ b_P, x = G⁻¹ c (the unconstrained minimum) and
-  // Q = J = L⁻ᵀ. False when G is not clearly positive definite (L's diagonal ratio at most
-  // kNormalConditioning, as for cholesky_r: the squared condition number then costs at most
-  // ~1e-8 relative, which dual_refine removes).
+  // G = A_Pᵀ A_P = L Lᵀ (chol_l), J₀ = L⁻ᵀ (chol_j), dual_c = A_Pᵀ b_P, ũ_c = L⁻¹ c and
+  // x = G⁻¹ c (the unconstrained minimum); the active basis starts empty (k = 0). False when G
+  // is not clearly positive definite (L's diagonal ratio at most kNormalConditioning, as for
+  // cholesky_r: the squared condition number then costs at most ~1e-8 relative, which
+  // dual_refine removes).
   //
-  // L and J are kept for the next solve. When the last level's rows agree bitwise with those
+  // L and J₀ are kept for the next solve. When the last level's rows agree bitwise with those
   // they came from in their first `lead` columns (a controller's: the jerk columns, which the
-  // receding horizon leaves unchanged, while the footstep columns move), G₁₁, L₁₁ and J's first
-  // lead columns are unchanged, and only G's, L's and J's trailing rows or columns are
+  // receding horizon leaves unchanged, while the footstep columns move), G₁₁, L₁₁ and J₀'s
+  // first lead columns are unchanged, and only G's, L's and J₀'s trailing rows or columns are
   // computed: O((n − lead) n m_P) instead of O(n² m_P + n³). Every entry is computed by the
   // same operations in the same order whether it is kept or recomputed (G entry by entry in
-  // row order, cholesky_lower, J column by column), so the answer is bitwise that of a fresh
+  // row order, cholesky_lower, J₀ column by column), so the answer is bitwise that of a fresh
   // Solver: the workspace's history changes the time, not the result.
   bool dual_factor(Index begin) {
     const Index rows = m - begin;
@@ -1547,7 +1548,7 @@ struct Solver::Workspace {
     }
     const auto diag = l.diagonal().cwiseAbs();
     if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
-    // J = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
+    // J₀ = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
     //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
     // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
     // kept: computed by the same operations from the same L₁₁.
