@@ -150,6 +150,7 @@ void run_solve(const SolveOptions& options) {
     j["factorization_updates"] = info.factorization_updates;
     j["refactorizations"] = info.refactorizations;
     j["method"] = info.dual_path ? "dual" : (info.dual_abandoned ? "level_by_level_after_dual" : "level_by_level");
+    j["warm_restarted"] = info.warm_restarted;
     j["solve_time_us"] = info.solve_time_us;
     j["level_violation_sq"] = to_std(result.level_violation_sq);
     j["x"] = to_std(result.x);
@@ -177,8 +178,9 @@ void run_solve(const SolveOptions& options) {
   std::printf("method:      %s\n", info.dual_path ? "dual path (one QP for the last level under every row above)"
                                      : info.dual_abandoned ? "level by level (the dual path was tried and abandoned)"
                                                            : "level by level");
-  std::printf("iterations:  %td (%td factorization updates, %td refactorizations)\n", info.iterations,
-              info.factorization_updates, info.refactorizations);
+  std::printf("iterations:  %td (%td factorization updates, %td refactorizations)%s\n", info.iterations,
+              info.factorization_updates, info.refactorizations,
+              info.warm_restarted ? "; the warm start gave up and the solve restarted cold" : "");
   std::printf("solve time:  %.1f us\n", info.solve_time_us);
   if (timing) {
     std::printf("timing (%lld runs): cold median %.1f us, max %.1f us; warm median %.1f us, max %.1f us\n",

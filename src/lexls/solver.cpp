@@ -180,6 +180,7 @@ struct Solver::Workspace {
   static constexpr double kRefineFactor = 1e4;          // see iterate (proximal refinement)
   static constexpr double kNormalConditioning = 1e-4;   // see cholesky_r
   static constexpr double kBulkDropFraction = 0.5;      // see iterate (hard drops, warm)
+  static constexpr Index kWarmBudgetPerRow = 2;         // see solve_impl (a warm start gives up)
   static constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see dual_project
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved
   double eps = 0.0;                // step regularization of the current level
@@ -2011,6 +2012,13 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.up.head(m) = hierarchy.upper;
   ws.start(x0);
 
+  // A warm start that has not converged within kWarmBudgetPerRow × (m + n) iterations is given
+  // up and the solve restarts cold with the full limit (the iterations spent are counted but not
+  // charged): a wrong guess can stall the level-by-level method far longer than a cold start
+  // takes (doc/solver.md, "Warm start").
+  const Index full_limit = ws.iteration_limit;
+  if (x0 != nullptr) ws.iteration_limit = std::min(full_limit, Workspace::kWarmBudgetPerRow * (m + n) + 10);
+
   Status status = Status::kSolved;
   Index level = 0;
   if (settings_.dual_path && ws.dual_eligible()) {
@@ -2028,26 +2036,45 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       ws.start(x0);
     }
   }
-  for (; level < levels && status == Status::kSolved; ++level) {
-    const Index begin = hierarchy.level_begin(level), end = hierarchy.level_end(level);
-    // Values of this level's rows at the current x.
-    ws.y.segment(begin, end - begin).noalias() = hierarchy.A.middleRows(begin, end - begin) * ws.x.head(n);
-    if (ws.no_freedom()) {
-      // No freedom left: the remaining levels are only evaluated.
-      for (Index i = begin; i < end; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
-      continue;
+  for (;;) {  // twice at most: warm, then cold when the warm start gave up
+    for (; level < levels && status == Status::kSolved; ++level) {
+      const Index begin = hierarchy.level_begin(level), end = hierarchy.level_end(level);
+      // Values of this level's rows at the current x.
+      ws.y.segment(begin, end - begin).noalias() = hierarchy.A.middleRows(begin, end - begin) * ws.x.head(n);
+      if (ws.no_freedom()) {
+        // No freedom left: the remaining levels are only evaluated.
+        for (Index i = begin; i < end; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
+        continue;
+      }
+      ++ws.info.levels_with_freedom;
+      status = ws.solve_level(begin, end, guess);
+      // A level whose optimum is unique fixes x: the levels below are only evaluated, and there
+      // is nothing for the least-norm stage to choose. The last level needs freezing only for
+      // the least-norm stage.
+      if (ws.level_unique || (level + 1 == levels && !settings_.least_norm)) {
+        ws.skip_least_norm = true;
+        ++level;
+        break;
+      }
+      ws.freeze_level(begin, end);
     }
-    ++ws.info.levels_with_freedom;
-    status = ws.solve_level(begin, end, guess);
-    // A level whose optimum is unique fixes x: the levels below are only evaluated, and there
-    // is nothing for the least-norm stage to choose. The last level needs freezing only for
-    // the least-norm stage.
-    if (ws.level_unique || (level + 1 == levels && !settings_.least_norm)) {
-      ws.skip_least_norm = true;
-      ++level;
-      break;
-    }
-    ws.freeze_level(begin, end);
+    if (status != Status::kIterationLimit || x0 == nullptr || ws.info.warm_restarted) break;
+    // The warm start gave up: from the beginning, cold (the dual path, if it was tried, was
+    // abandoned and is not tried again).
+    ws.info.warm_restarted = true;
+    ws.iteration_limit = ws.info.iterations + full_limit;
+    x0 = nullptr;
+    guess = {};
+    ws.warm_started = false;
+    ws.degenerate_run = 0;
+    ws.bland = false;
+    ws.skip_least_norm = false;
+    ws.info.levels_with_freedom = 0;
+    ws.lo.head(m) = hierarchy.lower;
+    ws.up.head(m) = hierarchy.upper;
+    ws.start(nullptr);
+    status = Status::kSolved;
+    level = 0;
   }
   for (; level < levels; ++level) {
     for (Index i = hierarchy.level_begin(level); i < hierarchy.level_end(level); ++i) {

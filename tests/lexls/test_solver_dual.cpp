@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -225,6 +226,44 @@ TEST(LexlsSolverDual, WarmStartsGiveTheColdOptimum) {
   std::printf("[dual, warm starts] %llu problems, 3 starts each: %s; iterations cold %ld, warm from the cold "
               "solution %ld\n",
               static_cast<unsigned long long>(count), tally.summary().c_str(), cold_iterations, warm_iterations);
+}
+
+// A warm start whose guess stalls the level-by-level method (every bounded row marked active, on
+// the problem of seed 39 of the warm-start family, whose levels conflict: before the warm-start
+// budget it ran into the iteration limit) gives up after 2 (m + n) iterations and restarts cold:
+// solved, with the cold solve's optimum.
+TEST(LexlsSolverDual, AStalledWarmStartRestartsCold) {
+  Random rng(derive_seed(kWarmStream, 39));
+  const Hierarchy h = family(rng, /*feasible=*/false, /*small=*/false);
+  const Index m = h.num_rows();
+  std::vector<RowState> all_active(static_cast<std::size_t>(m));
+  for (Index i = 0; i < m; ++i) {
+    RowState a = RowState::kInactive;
+    if (h.lower[i] == h.upper[i]) {
+      a = RowState::kEquality;
+    } else if (std::isfinite(h.lower[i])) {
+      a = RowState::kLower;
+    } else if (std::isfinite(h.upper[i])) {
+      a = RowState::kUpper;
+    }
+    all_active[static_cast<std::size_t>(i)] = a;
+  }
+  for (const bool dual : {false, true}) {
+    SCOPED_TRACE(dual ? "dual path on" : "dual path off");
+    Settings settings;
+    settings.dual_path = dual;
+    Solver cold_solver(settings), solver(settings);
+    const Result cold = cold_solver.solve(h);
+    ASSERT_TRUE(cold.is_success());
+    const Result& r = solver.solve(h, WarmStart{cold.x, all_active});
+    EXPECT_TRUE(r.is_success()) << to_string(r.info.status);
+    EXPECT_TRUE(r.info.warm_restarted);
+    EXPECT_LT(r.info.iterations, settings.iteration_limit_per_row * (m + h.num_variables()));
+    const auto same = compare_lexicographic(recomputed_levels(h, r), recomputed_levels(h, cold), kTol);
+    EXPECT_TRUE(same.ok()) << same.describe();
+    EXPECT_FALSE(cold_solver.solve(h, WarmStart{cold.x, cold.working_set}).info.warm_restarted)
+        << "a good guess converges within the budget";
+  }
 }
 
 // The leading columns in which two hierarchies' last levels agree bit for bit (0 when their

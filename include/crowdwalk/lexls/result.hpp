@@ -37,6 +37,7 @@ struct Info {
   Index least_norm_reverted = 0;     ///< 1 when the least-norm stage would have worsened a level (x is then the levels' x)
   bool dual_path = false;            ///< solved by the dual path: one QP for the last level under all the rows above (Settings::dual_path)
   bool dual_abandoned = false;       ///< the dual path was tried and given up (the rows above conflict, or a check failed); solved level by level
+  bool warm_restarted = false;       ///< the warm start had not converged within 2 (m + n) iterations and the solve restarted cold (doc/solver.md, "Warm start")
   Index dual_factor_kept = 0;        ///< leading columns of the dual path's factor of G = A_Pᵀ A_P kept from the previous solve (its rows agreed bitwise there); 0: computed whole
   double solve_time_us = 0.0;        ///< wall time of solve(), for reporting only
 };
