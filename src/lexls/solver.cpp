@@ -244,9 +244,17 @@ struct Solver::Workspace {
     chol_a.conservativeResize(cap_m, cap_n);
   }
 
-  // The state every solve starts from (and the level-by-level solve after an abandoned dual
-  // path): x = x0 (or 0), no active row, Q = I, every row pending.
-  void start(const Eigen::Ref<const Vector>* x0) {
+  // The state every attempt at a solve starts from (the first, the level-by-level solve after
+  // an abandoned dual path, and the cold one after a warm start gave up): x = x0 (or 0), warm
+  // when `guess` is not empty, the hierarchy's own bounds, no active row, Q = I, every row
+  // pending, no degenerate run.
+  void start(const Eigen::Ref<const Vector>* x0, std::span<const RowState> guess) {
+    warm_started = !guess.empty();
+    degenerate_run = 0;
+    bland = false;
+    skip_least_norm = false;
+    lo.head(m) = h->lower;
+    up.head(m) = h->upper;
     k = 0;
     y_at_x = false;
     updates_since_refactor = 0;
@@ -262,12 +270,17 @@ struct Solver::Workspace {
   }
 
   [[nodiscard]] Index r() const { return n - k; }
+  // True when the active row in position c (a column of T) is an inequality, which can leave;
+  // false for the equalities.
+  [[nodiscard]] bool hard_inequality_at(Index c) const {
+    const Row s = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
+    return s == Row::kHardLower || s == Row::kHardUpper;
+  }
   // True when x cannot move any more: no free direction, and no active inequality to drop.
   [[nodiscard]] bool no_freedom() const {
     if (r() > 0) return false;
     for (Index c = 0; c < k; ++c) {
-      const Row s = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
-      if (s == Row::kHardLower || s == Row::kHardUpper) return false;
+      if (hard_inequality_at(c)) return false;
     }
     return true;
   }
@@ -1293,10 +1306,7 @@ struct Solver::Workspace {
   // hold x. Returns false when a_i depends on equalities alone: it is then redundant for good.
   bool swap_in_equality(Index i) {
     bool any_inequality = false;
-    for (Index c = 0; c < k && !any_inequality; ++c) {
-      const Row st = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
-      any_inequality = st == Row::kHardLower || st == Row::kHardUpper;
-    }
+    for (Index c = 0; c < k && !any_inequality; ++c) any_inequality = hard_inequality_at(c);
     if (!any_inequality) return false;
     // T α = w[0:k]: a_i = Σ α_c a_active(c).
     mu.head(k) = w.head(k);
@@ -1305,8 +1315,7 @@ struct Solver::Workspace {
     Index best = -1;
     double best_value = 1e-8 * scale;
     for (Index c = 0; c < k; ++c) {
-      const Row st = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
-      if ((st == Row::kHardLower || st == Row::kHardUpper) && std::abs(mu[c]) > best_value) {
+      if (hard_inequality_at(c) && std::abs(mu[c]) > best_value) {
         best_value = std::abs(mu[c]);
         best = c;
       }
@@ -1456,9 +1465,10 @@ struct Solver::Workspace {
   // directions are J₀ times u-space ones. That is Goldfarb and Idnani's J = L⁻ᵀ Q̂ with only its
   // active columns J₁ = J₀ Q̂₁ represented: J₂ J₂ᵀ = J₀ (I − Q̂₁ Q̂₁ᵀ) J₀ᵀ needs no basis of the
   // free space, whose update (a reflection of n × (n − k) entries per row) cost more than the
-  // rest of a warm solve. No level factor R to carry. A constraint that cannot join (dependent on the active ones, none of
-  // which can give way) proves the rows above inconsistent: the path is abandoned and the
-  // hierarchy solved level by level. So is any run that ends without passing the final checks.
+  // rest of a warm solve. No level factor R to carry. A constraint that cannot join (dependent
+  // on the active ones, none of which can give way) proves the rows above inconsistent: the
+  // path is abandoned and the hierarchy solved level by level. So is any run that ends without
+  // passing the final checks.
 
   // The last level qualifies: all equality rows, at least n of them (the Gram matrix's rank).
   [[nodiscard]] bool dual_eligible() const {
@@ -1626,8 +1636,13 @@ struct Solver::Workspace {
   // ũ = L⁻¹ n for row p's signed normal n = sign · a_p, split along the active basis:
   // w.head(k) = Q̂₁ᵀ ũ and dual_u = ũ − Q̂₁ Q̂₁ᵀ ũ (its part outside the active span), by
   // classical Gram-Schmidt with a second pass when the first cancels more than 1 − 1/√2 of ũ
-  // (the criterion of Daniel, Gragg, Kaufman and Stewart, 1976: twice is enough). Returns ‖ũ‖.
-  double dual_project(Index p, double sign) {
+  // (the criterion of Daniel, Gragg, Kaufman and Stewart, 1976: twice is enough). Returns ‖ũ‖
+  // and ‖dual_u‖.
+  struct Split {
+    double norm = 0.0;       // ‖ũ‖
+    double free_norm = 0.0;  // ‖ũ − Q̂₁ Q̂₁ᵀ ũ‖
+  };
+  Split dual_project(Index p, double sign) {
     auto u = dual_u.head(n);
     const Index sv = simple_var[static_cast<std::size_t>(p)];
     if (sv >= 0) {
@@ -1636,29 +1651,37 @@ struct Solver::Workspace {
       to_u(h->A.row(p).transpose(), u);
       if (sign < 0.0) u = -u;
     }
-    const double norm = u.norm();
-    if (k == 0) return norm;
+    Split split;
+    split.norm = u.norm();
+    split.free_norm = split.norm;
+    if (k == 0) return split;
     const auto q1 = Q.topLeftCorner(n, k);
     auto w1 = w.head(k);
     w1.noalias() = q1.transpose() * u;
     u.noalias() -= q1 * w1;
-    if (u.norm() < kReorthogonalize * norm) {
+    split.free_norm = u.norm();
+    if (split.free_norm < kReorthogonalize * split.norm) {
       auto again = g.head(k);
       again.noalias() = q1.transpose() * u;
       u.noalias() -= q1 * again;
       w1 += again;
+      split.free_norm = u.norm();
     }
-    return norm;
+    return split;
+  }
+
+  // True when the split of a normal is dependent on the active rows (its free part at most
+  // rank_tolerance × ‖ũ‖), or no freedom is left.
+  [[nodiscard]] bool dual_dependent(const Split& split) const {
+    return k >= n || !(split.free_norm > settings->rank_tolerance * std::max(split.norm, 1e-300));
   }
 
   // Row i joins the active set with the split of its normal that dual_project left in w and
   // dual_u: Q̂₁ gains the column dual_u / ‖dual_u‖ and T the column [w₁; ‖dual_u‖] (so that
-  // Q̂₁ᵀ L⁻¹ N = T still). False when the normal is dependent on the active rows (‖dual_u‖ at
-  // most rank_tolerance × ‖ũ‖) or no freedom is left.
-  bool dual_append(Index i, double norm) {
-    if (k >= n) return false;
-    const double rho = dual_u.head(n).norm();
-    if (!(rho > settings->rank_tolerance * std::max(norm, 1e-300))) return false;
+  // Q̂₁ᵀ L⁻¹ N = T still). False when the normal is dependent (dual_dependent).
+  bool dual_append(Index i, const Split& split) {
+    if (dual_dependent(split)) return false;
+    const double rho = split.free_norm;
     Q.col(k).head(n) = dual_u.head(n) / rho;
     T.col(k).head(k) = w.head(k);
     T(k, k) = rho;
@@ -1685,8 +1708,7 @@ struct Solver::Workspace {
       const bool upper = gs == RowState::kUpper;
       if (!upper && gs != RowState::kLower) continue;
       if (!std::isfinite(upper ? up[i] : lo[i])) continue;
-      const double norm = dual_project(i, upper ? -1.0 : 1.0);
-      if (dual_append(i, norm)) {
+      if (dual_append(i, dual_project(i, upper ? -1.0 : 1.0))) {
         status[static_cast<std::size_t>(i)] = upper ? Row::kHardUpper : Row::kHardLower;
       }
     }
@@ -1700,10 +1722,8 @@ struct Solver::Workspace {
       double worst = -settings->dual_tolerance * std::clamp(scale, kDualScaleFloor, 1.0);
       Index drop = -1;
       for (Index c = 0; c < k; ++c) {
-        const Index row = active_row[static_cast<std::size_t>(c)];
-        const Row st = status[static_cast<std::size_t>(row)];
-        if (st != Row::kHardLower && st != Row::kHardUpper) continue;
-        const double scaled = dual_lambda[c] * row_norm[row];
+        if (!hard_inequality_at(c)) continue;
+        const double scaled = dual_lambda[c] * row_norm[active_row[static_cast<std::size_t>(c)]];
         if (scaled < worst) {
           worst = scaled;
           drop = c;
@@ -1746,10 +1766,9 @@ struct Solver::Workspace {
     double lambda_p = 0.0;
     for (;;) {
       if (info.iterations >= iteration_limit) return false;
-      const double u_norm = dual_project(p, sign);  // w₁ = Q̂₁ᵀ ũ, dual_u = the free part of ũ
-      const double free_norm = dual_u.head(n).norm();
-      const double free_sq = free_norm * free_norm;
-      const bool dependent = k >= n || !(free_norm > settings->rank_tolerance * std::max(u_norm, 1e-300));
+      const Split split = dual_project(p, sign);  // w₁ = Q̂₁ᵀ ũ, dual_u = the free part of ũ
+      const double free_sq = split.free_norm * split.free_norm;
+      const bool dependent = dual_dependent(split);
       const double slack = sign * row_dot(p, x) - bound;  // < 0: not met yet (an inequality)
       if (dependent && equality) {
         if (!(std::abs(slack) <= feas_tol(p))) return false;
@@ -1761,8 +1780,7 @@ struct Solver::Workspace {
       double t_partial = kInfinity;
       Index drop = -1;
       for (Index c = 0; c < k; ++c) {
-        const Row st = status[static_cast<std::size_t>(active_row[static_cast<std::size_t>(c)])];
-        if ((st != Row::kHardLower && st != Row::kHardUpper) || !(dual_r[c] > 0.0)) continue;
+        if (!hard_inequality_at(c) || !(dual_r[c] > 0.0)) continue;
         const double t = std::max(dual_lambda[c], 0.0) / dual_r[c];
         if (t < t_partial) {
           t_partial = t;
@@ -1780,7 +1798,7 @@ struct Solver::Workspace {
       lambda_p += t;
       ++info.iterations;
       if (t_full <= t_partial) {
-        if (!dual_append(p, u_norm)) return false;
+        if (!dual_append(p, split)) return false;
         status[static_cast<std::size_t>(p)] =
             equality ? Row::kHardEquality : (sign < 0.0 ? Row::kHardUpper : Row::kHardLower);
         dual_lambda[k - 1] = lambda_p;
@@ -1844,10 +1862,9 @@ struct Solver::Workspace {
     T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(k));
     const double dual_tol = settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
     for (Index c = 0; c < k; ++c) {
-      const Index row = active_row[static_cast<std::size_t>(c)];
-      const Row st = status[static_cast<std::size_t>(row)];
-      if (st != Row::kHardLower && st != Row::kHardUpper) continue;
-      if (dual_lambda[c] * row_norm[row] < -dual_tol) return false;
+      if (hard_inequality_at(c) && dual_lambda[c] * row_norm[active_row[static_cast<std::size_t>(c)]] < -dual_tol) {
+        return false;
+      }
     }
     for (Index i = 0; i < top_end; ++i) {
       const double tol = feas_tol(i);
@@ -1979,11 +1996,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.m = m;
   ws.levels = levels;
   ws.info = Info{};
-  ws.warm_started = !guess.empty();
   ws.iteration_limit = settings_.iteration_limit_per_row * (m + n) + 10;
-  ws.degenerate_run = 0;
-  ws.bland = false;
-  ws.skip_least_norm = false;
 
   // Per-row data: norms (vectorized), single-variable rows (a scan that stops at a row's second
   // nonzero, which dense rows reach within a few entries), effective bounds. A non-finite
@@ -2008,9 +2021,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     ws.simple_coef[i] = var >= 0 ? hierarchy.A(i, var) : 0.0;
   }
   if (!norms_finite) hierarchy.validate();
-  ws.lo.head(m) = hierarchy.lower;
-  ws.up.head(m) = hierarchy.upper;
-  ws.start(x0);
+  ws.start(x0, guess);
 
   // A warm start that has not converged within kWarmBudgetPerRow × (m + n) iterations is given
   // up and the solve restarts cold with the full limit (the iterations spent are counted but not
@@ -2033,7 +2044,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
       // not charged to the limit.
       ws.info.dual_abandoned = true;
       ws.iteration_limit += ws.info.iterations;
-      ws.start(x0);
+      ws.start(x0, guess);
     }
   }
   for (;;) {  // twice at most: warm, then cold when the warm start gave up
@@ -2062,17 +2073,11 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     // The warm start gave up: from the beginning, cold (the dual path, if it was tried, was
     // abandoned and is not tried again).
     ws.info.warm_restarted = true;
+    ws.info.levels_with_freedom = 0;
     ws.iteration_limit = ws.info.iterations + full_limit;
     x0 = nullptr;
     guess = {};
-    ws.warm_started = false;
-    ws.degenerate_run = 0;
-    ws.bland = false;
-    ws.skip_least_norm = false;
-    ws.info.levels_with_freedom = 0;
-    ws.lo.head(m) = hierarchy.lower;
-    ws.up.head(m) = hierarchy.upper;
-    ws.start(nullptr);
+    ws.start(x0, guess);
     status = Status::kSolved;
     level = 0;
   }
