@@ -54,6 +54,23 @@ Hierarchy family(Random& rng, bool feasible, bool small) {
   return testing::append_equality_level(rng, prefix, rows);
 }
 
+// A working-set guess marking every row active: equalities, and the others at their lower bound
+// when it is finite, else at their upper bound when that is.
+std::vector<RowState> every_bounded_row_active(const Hierarchy& h) {
+  std::vector<RowState> guess(static_cast<std::size_t>(h.num_rows()), RowState::kInactive);
+  for (Index i = 0; i < h.num_rows(); ++i) {
+    RowState& a = guess[static_cast<std::size_t>(i)];
+    if (h.lower[i] == h.upper[i]) {
+      a = RowState::kEquality;
+    } else if (std::isfinite(h.lower[i])) {
+      a = RowState::kLower;
+    } else if (std::isfinite(h.upper[i])) {
+      a = RowState::kUpper;
+    }
+  }
+  return guess;
+}
+
 // The checks of one answer r of the solver (dual path on), against `alone`, the same solve
 // with the path off. An answer of the dual path must pass the oracle (exact enumeration when
 // the problem is small enough, else the certificate of x) and be no worse than the
@@ -190,21 +207,19 @@ TEST(LexlsSolverDual, WarmStartsGiveTheColdOptimum) {
     const Hierarchy h = family(rng, /*feasible=*/seed % 3 != 0, /*small=*/seed % 2 == 0);
     const Result cold = cold_solver.solve(h);
     const Index m = h.num_rows();
-    std::vector<RowState> random_guess(static_cast<std::size_t>(m)), all_active(static_cast<std::size_t>(m));
+    std::vector<RowState> random_guess(static_cast<std::size_t>(m));
     for (Index i = 0; i < m; ++i) {
       const double u = rng.uniform();
-      RowState s = RowState::kInactive, a = RowState::kInactive;
+      RowState s = RowState::kInactive;
       if (h.lower[i] == h.upper[i]) {
-        s = a = RowState::kEquality;
+        s = RowState::kEquality;
       } else {
         if (u < 0.3 && std::isfinite(h.lower[i])) s = RowState::kLower;
         if (u > 0.7 && std::isfinite(h.upper[i])) s = RowState::kUpper;
-        if (std::isfinite(h.lower[i])) a = RowState::kLower;
-        else if (std::isfinite(h.upper[i])) a = RowState::kUpper;
       }
       random_guess[static_cast<std::size_t>(i)] = s;
-      all_active[static_cast<std::size_t>(i)] = a;
     }
+    const std::vector<RowState> all_active = every_bounded_row_active(h);
     const struct {
       const char* what;
       std::span<const RowState> guess;
@@ -236,18 +251,7 @@ TEST(LexlsSolverDual, AStalledWarmStartRestartsCold) {
   Random rng(derive_seed(kWarmStream, 39));
   const Hierarchy h = family(rng, /*feasible=*/false, /*small=*/false);
   const Index m = h.num_rows();
-  std::vector<RowState> all_active(static_cast<std::size_t>(m));
-  for (Index i = 0; i < m; ++i) {
-    RowState a = RowState::kInactive;
-    if (h.lower[i] == h.upper[i]) {
-      a = RowState::kEquality;
-    } else if (std::isfinite(h.lower[i])) {
-      a = RowState::kLower;
-    } else if (std::isfinite(h.upper[i])) {
-      a = RowState::kUpper;
-    }
-    all_active[static_cast<std::size_t>(i)] = a;
-  }
+  const std::vector<RowState> all_active = every_bounded_row_active(h);
   for (const bool dual : {false, true}) {
     SCOPED_TRACE(dual ? "dual path on" : "dual path off");
     Settings settings;
