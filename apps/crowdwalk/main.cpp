@@ -21,7 +21,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" with code 0; every other parse error (an unknown option, a
+    // missing or malformed value) is bad input like any other: exit 2 with the house's prefix.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "crowdwalk: error: %s\nRun with --help for more information.\n", e.what());
+    return 2;
   } catch (const crowdwalk::InvalidInput& e) {
     std::fprintf(stderr, "crowdwalk: error: %s\n", e.what());
     return 2;

@@ -147,6 +147,17 @@ TEST_F(Faults, NegativeSeedIsRefused) {
   refused("compare " + scenario + " --seed -1", "--seed: expected an integer in [0, 18446744073709551615], got '-1'");
 }
 
+TEST_F(Faults, CommandLineParseErrorsExitTwo) {
+  // CLI11's own errors (unknown option, missing option or argument, no sub-command) are bad input.
+  const std::string scenario = file("s.yaml", "simulation: {duration: 1}\n");
+  refused("run " + scenario + " --out " + out() + " --no-such-option", "--no-such-option");
+  refused("run " + scenario, "--out is required");
+  refused("", "A subcommand is required");
+  refused("sweep", "is required");
+  // --help is not an error.
+  EXPECT_EQ(testing::run_program(CROWDWALK_EXE, "run --help", ">/dev/null 2>&1").exit_code, 0);
+}
+
 TEST_F(Faults, CrowdFileValuesBeyondTheLimitsAreRefusedNamingTheColumn) {
   const std::string head = "# crowdwalk-crowd version: 1\nid,x,y,vx,vy\n";
   const auto scenario = [&](const std::string& crowd) {
