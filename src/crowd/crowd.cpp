@@ -57,9 +57,14 @@ Crowd generate_crowd(const CrowdSettings& settings, std::uint64_t seed) {
                          "), y in [" + format_double(settings.area_y_min) + ", " +
                          format_double(settings.area_y_max) + ") (enlarge the area or reduce min_initial_distance)");
     }
-    double lateral = random.normal(0.0, settings.lateral_speed_stddev);
-    if (settings.clip_lateral_speed) {
-      lateral = std::clamp(lateral, -settings.lateral_speed_clip, settings.lateral_speed_clip);
+    double lateral = 0.0;
+    if (settings.lateral_speed_distribution == LateralSpeedDistribution::kUniform) {
+      lateral = random.uniform(-settings.lateral_speed_clip, settings.lateral_speed_clip);
+    } else {
+      lateral = random.normal(0.0, settings.lateral_speed_stddev);
+      if (settings.clip_lateral_speed) {
+        lateral = std::clamp(lateral, -settings.lateral_speed_clip, settings.lateral_speed_clip);
+      }
     }
     crowd.people.push_back(Person{k, position, Vector2(-settings.crowd_speed, lateral)});
   }

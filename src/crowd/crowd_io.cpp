@@ -24,6 +24,11 @@ constexpr std::string_view kVersionKey = "crowdwalk-crowd version";
 constexpr std::string_view kColumns = "id,x,y,vx,vy";
 constexpr std::string_view kSettingsPrefix = "settings.";
 
+/// Settings added to CrowdSettings after format version 1: optional in a file (absent means the
+/// default) and not written when they have their default, so every version-1 file still reads
+/// and writes byte for byte.
+bool is_later_setting(std::string_view name) { return name == "lateral_speed_distribution"; }
+
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
   while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
@@ -96,9 +101,14 @@ void write_crowd(std::ostream& out, const Crowd& crowd) {
     out << "# seed: " << crowd.origin->seed << '\n';
     crowd.origin->settings.visit([&out](const char* name, const auto& value) {
       using T = std::decay_t<decltype(value)>;
+      if constexpr (std::is_enum_v<T>) {
+        if (is_later_setting(name) && value == T{}) return;  // version-1 files stay byte for byte
+      }
       out << "# " << kSettingsPrefix << name << ": ";
       if constexpr (std::is_same_v<T, bool>) {
         out << (value ? "true" : "false");
+      } else if constexpr (std::is_enum_v<T>) {
+        out << to_string(value);
       } else if constexpr (std::is_floating_point_v<T>) {
         out << format_double(value);
       } else {
@@ -192,6 +202,7 @@ Crowd parse_crowd(std::istream& in, std::string_view source_name) {
       using T = std::decay_t<decltype(field)>;
       const std::string key = std::string(kSettingsPrefix) + name;
       const auto it = header.find(key);
+      if (it == header.end() && is_later_setting(name)) return;  // its default, as in a version-1 file
       if (it == header.end()) {
         reader.fail(columns_line, "expected '# " + key + ": <value>' (every setting is required with a seed), got " +
                                       in_quotes(kColumns));
@@ -206,6 +217,13 @@ Crowd parse_crowd(std::istream& in, std::string_view source_name) {
         } else {
           reader.fail(it->second.line, "expected true or false for " + key + ", got " + in_quotes(text));
         }
+      } else if constexpr (std::is_same_v<T, LateralSpeedDistribution>) {
+        const auto v = lateral_speed_distribution_from_string(text);
+        if (!v) {
+          reader.fail(it->second.line, "expected one of " + std::string(lateral_speed_distribution_names()) + " for " +
+                                           key + ", got " + in_quotes(text));
+        }
+        field = *v;
       } else if constexpr (std::is_floating_point_v<T>) {
         if (!parse_double(text, field) || !std::isfinite(field)) {
           reader.fail(it->second.line, "expected a finite number for " + key + ", got " + in_quotes(text));

@@ -24,6 +24,23 @@ void require_finite_named(const char* name, double value) {
 
 }  // namespace
 
+std::string_view to_string(LateralSpeedDistribution distribution) {
+  switch (distribution) {
+    case LateralSpeedDistribution::kNormal: return "normal";
+    case LateralSpeedDistribution::kUniform: return "uniform";
+  }
+  return "unknown";
+}
+
+std::optional<LateralSpeedDistribution> lateral_speed_distribution_from_string(std::string_view text) {
+  for (const auto d : {LateralSpeedDistribution::kNormal, LateralSpeedDistribution::kUniform}) {
+    if (text == to_string(d)) return d;
+  }
+  return std::nullopt;
+}
+
+std::string_view lateral_speed_distribution_names() { return "normal, uniform"; }
+
 void CrowdSettings::validate() const {
   // kMaxPeople bounds the crowds a run takes (Scenario::validate, validate_crowd), not the generator.
   require(size >= 0, field("size") + ": expected an integer >= 0, got " + std::to_string(size));
@@ -34,9 +51,14 @@ void CrowdSettings::validate() const {
   require(lateral_speed_stddev <= kMaxSpeed, field("lateral_speed_stddev") + ": expected a number <= " +
                                                  format_double(kMaxSpeed) + " [m/s], got " +
                                                  format_double(lateral_speed_stddev));
-  if (clip_lateral_speed) {
-    require(std::isfinite(lateral_speed_clip) && lateral_speed_clip > 0.0,
-            field("lateral_speed_clip") + ": expected a finite number > 0 (clip_lateral_speed is true), got " +
+  require(lateral_speed_distribution_from_string(to_string(lateral_speed_distribution)).has_value(),
+          field("lateral_speed_distribution") + ": expected one of " + std::string(lateral_speed_distribution_names()) +
+              ", got " + std::to_string(static_cast<int>(lateral_speed_distribution)));
+  const bool uniform = lateral_speed_distribution == LateralSpeedDistribution::kUniform;
+  if (clip_lateral_speed || uniform) {
+    require(std::isfinite(lateral_speed_clip) && lateral_speed_clip > 0.0 && lateral_speed_clip <= kMaxSpeed,
+            field("lateral_speed_clip") + ": expected a finite number in (0, " + format_double(kMaxSpeed) + "] (" +
+                (uniform ? "lateral_speed_distribution is uniform" : "clip_lateral_speed is true") + "), got " +
                 format_double(lateral_speed_clip));
   }
   require_finite_named("area_x_min", area_x_min);

@@ -289,6 +289,13 @@ class Parser {
         const auto v = child.IsScalar() ? text::parse_index(child.Scalar()) : std::nullopt;
         if (!v) fail(key + ": expected an integer, got " + describe(child));
         field = *v;
+      } else if constexpr (std::is_same_v<T, crowd::LateralSpeedDistribution>) {
+        const auto v = child.IsScalar() ? crowd::lateral_speed_distribution_from_string(child.Scalar()) : std::nullopt;
+        if (!v) {
+          fail(key + ": expected one of " + std::string(crowd::lateral_speed_distribution_names()) + ", got " +
+               describe(child));
+        }
+        field = *v;
       } else {
         const auto v = yaml_number(child);
         if (!v) fail(key + ": expected a number, got " + describe(child));

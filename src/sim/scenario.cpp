@@ -290,6 +290,15 @@ class Reader {
     out = *v;
   }
 
+  void read(const YAML::Node& node, const std::string& key, crowd::LateralSpeedDistribution& out) {
+    const auto v = node.IsScalar() ? crowd::lateral_speed_distribution_from_string(node.Scalar()) : std::nullopt;
+    if (!v) {
+      fail(key + ": expected one of " + std::string(crowd::lateral_speed_distribution_names()) + ", got " +
+           describe(node));
+    }
+    out = *v;
+  }
+
   void read(const YAML::Node& node, const std::string& key, CrowdKind& out) {
     const auto v = node.IsScalar() ? crowd_kind_from_string(node.Scalar()) : std::nullopt;
     if (!v) fail(key + ": expected one of none, file, generated, got " + describe(node));
@@ -386,6 +395,7 @@ struct JsonWriter {
   static nlohmann::ordered_json value(strategies::ReferenceCom v) { return std::string(strategies::to_string(v)); }
   static nlohmann::ordered_json value(CrowdKind v) { return std::string(to_string(v)); }
   static nlohmann::ordered_json value(crowd::ErrorModel v) { return std::string(crowd::to_string(v)); }
+  static nlohmann::ordered_json value(crowd::LateralSpeedDistribution v) { return std::string(crowd::to_string(v)); }
   static nlohmann::ordered_json value(const Vector2& v) { return nlohmann::ordered_json::array({v.x(), v.y()}); }
   static nlohmann::ordered_json value(walking::WarmStartMode v) { return std::string(walking::to_string(v)); }
   static nlohmann::ordered_json value(walking::Side v) { return std::string(walking::to_string(v)); }

@@ -121,6 +121,26 @@ TEST(CrowdIo, WrittenFormat) {
   EXPECT_EQ(from_text(to_text(crowd)), crowd);
 }
 
+TEST(CrowdIo, LaterSettingsAreWrittenOnlyWhenNotTheirDefault) {
+  // lateral_speed_distribution came after format version 1: the default (normal) is not written,
+  // so the file above stays a version-1 file byte for byte; uniform is written and read back.
+  Crowd crowd = generate_crowd(CrowdSettings{.size = 3}, 5);
+  EXPECT_EQ(to_text(crowd).find("lateral_speed_distribution"), std::string::npos);
+  crowd = generate_crowd(CrowdSettings{.size = 3, .lateral_speed_distribution = LateralSpeedDistribution::kUniform}, 5);
+  const std::string text = to_text(crowd);
+  EXPECT_NE(text.find("# settings.lateral_speed_clip: 0.20000000000000001\n# settings.lateral_speed_distribution: uniform\n"),
+            std::string::npos)
+      << text;
+  const Crowd back = from_text(text);
+  EXPECT_EQ(back, crowd);
+  EXPECT_EQ(back.origin->settings.lateral_speed_distribution, LateralSpeedDistribution::kUniform);
+  std::string bad = text;
+  bad.replace(bad.find(": uniform"), 9, ": triangular");
+  EXPECT_NE(parse_error(bad).find("expected one of normal, uniform for settings.lateral_speed_distribution, got 'triangular'"),
+            std::string::npos)
+      << parse_error(bad);
+}
+
 TEST(CrowdIo, ReaderAcceptsCrlfAndBlanksAroundFields) {
   const Crowd crowd = from_text("# crowdwalk-crowd version: 1\r\nid,x,y,vx,vy\r\n 3 , 1.25,2, -0.5 ,0\r\n");
   ASSERT_EQ(crowd.size(), 1);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -157,6 +158,29 @@ TEST(CrowdGeneration, LateralSpeedsWithoutClipAreNormal) {
   EXPECT_GT(vy.max, 0.6);
 }
 
+TEST(CrowdGeneration, UniformLateralSpeedsFillTheBoundEvenly) {
+  // U[−a, a]: mean 0, standard deviation a/√3, a tenth of the people in each tenth of the range,
+  // nobody at the bound itself (the uniform draw is half-open), positions as with the normal law.
+  const CrowdSettings settings{.size = 50000, .lateral_speed_clip = 0.2,
+                               .lateral_speed_distribution = LateralSpeedDistribution::kUniform};
+  const Crowd crowd = generate_crowd(settings, 99);
+  const auto vy = moments(crowd, [](const Person& p) { return p.velocity.y(); });
+  EXPECT_GE(vy.min, -0.2);
+  EXPECT_LT(vy.max, 0.2);
+  EXPECT_NEAR(vy.mean, 0.0, 0.003);
+  EXPECT_NEAR(vy.stddev, 0.2 / std::sqrt(3.0), 0.0015);
+  std::array<int, 10> bins{};
+  for (const Person& p : crowd.people) ++bins[static_cast<std::size_t>(std::floor((p.velocity.y() + 0.2) / 0.04))];
+  for (int b : bins) EXPECT_NEAR(b / 50000.0, 0.1, 0.006);  // ±4.5 standard errors of a tenth
+  EXPECT_EQ(std::count_if(crowd.people.begin(), crowd.people.end(),
+                          [](const Person& p) { return std::abs(p.velocity.y()) == 0.2; }),
+            0);
+  EXPECT_THROW(generate_crowd(CrowdSettings{.clip_lateral_speed = false, .lateral_speed_clip = 0,
+                                            .lateral_speed_distribution = LateralSpeedDistribution::kUniform},
+                              1),
+               InvalidInput);
+}
+
 TEST(CrowdGeneration, NobodyStartsWithinD0OfTheRobot) {
   // An area around the robot, so that rejection actually happens (π/16 ≈ 20 % of draws).
   const CrowdSettings settings{.size = 20000, .area_x_min = -2, .area_x_max = 2, .area_y_min = -2, .area_y_max = 2,
@@ -225,7 +249,7 @@ TEST(CrowdSettings, ValidateNamesTheField) {
   EXPECT_EQ(message(CrowdSettings{.size = -1}), "CrowdSettings::size: expected an integer >= 0, got -1");
   EXPECT_EQ(message(CrowdSettings{.crowd_speed = -0.5}), "CrowdSettings::crowd_speed: expected a finite number >= 0, got -0.5");
   EXPECT_EQ(message(CrowdSettings{.lateral_speed_clip = 0}),
-            "CrowdSettings::lateral_speed_clip: expected a finite number > 0 (clip_lateral_speed is true), got 0");
+            "CrowdSettings::lateral_speed_clip: expected a finite number in (0, 100] (clip_lateral_speed is true), got 0");
   EXPECT_EQ(message(CrowdSettings{.clip_lateral_speed = false, .lateral_speed_clip = 0}), "no error");
   EXPECT_EQ(message(CrowdSettings{.area_x_min = 3, .area_x_max = 3}),
             "CrowdSettings::area_x_max: expected a number > area_x_min = 3, got 3");
@@ -241,7 +265,7 @@ TEST(CrowdSettings, VisitListsEveryFieldOnce) {
   CrowdSettings{}.visit([&](const char* name, const auto&) { names.emplace_back(name); });
   const std::set<std::string> unique(names.begin(), names.end());
   EXPECT_EQ(names.size(), unique.size());
-  EXPECT_EQ(names.size(), 11u);
+  EXPECT_EQ(names.size(), 12u);
   // Writing through visit changes the struct.
   CrowdSettings s;
   s.visit([](const char* name, auto& field) {

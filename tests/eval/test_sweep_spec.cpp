@@ -182,7 +182,7 @@ TEST(SweepSpec, RefusalsNameTheItem) {
             "s.yaml: crowd.min_initial_distance: expected no value here (the largest grid.d0 and grid.collision_d0 sets it), got '3'");
   EXPECT_EQ(error_of("crowd: {sigma: 3}\ngrid: {strategy: [emergency-stop]}\n"),
             "s.yaml: unknown key 'crowd.sigma' (expected one of: lateral_speed_stddev, clip_lateral_speed, "
-            "lateral_speed_clip, area_x_min, area_x_max, area_y_min, area_y_max, max_placement_attempts)");
+            "lateral_speed_clip, lateral_speed_distribution, area_x_min, area_x_max, area_y_min, area_y_max, max_placement_attempts)");
   EXPECT_EQ(error_of("crowd: {area_x_max: 0}\ngrid: {strategy: [emergency-stop]}\n"),
             "s.yaml: crowd: CrowdSettings::area_x_max: expected a number > area_x_min = 1, got 0");
   EXPECT_EQ(error_of("grid: {strategy: [emergency-stop], crowd_size: [1000], fov_radius: {from: 1, to: 1000, step: "

@@ -74,7 +74,7 @@ TEST(Scenario, UnknownKeysAreErrors) {
             "strategy)");
   EXPECT_EQ(error_of("crowd:\n  generate:\n    speed: 1\n"),
             "test.yaml: unknown key 'crowd.generate.speed' (expected one of: size, crowd_speed, lateral_speed_stddev, "
-            "clip_lateral_speed, lateral_speed_clip, area_x_min, area_x_max, area_y_min, area_y_max, "
+            "clip_lateral_speed, lateral_speed_clip, lateral_speed_distribution, area_x_min, area_x_max, area_y_min, area_y_max, "
             "min_initial_distance, max_placement_attempts)");
   EXPECT_EQ(error_of("perception: {radius: 4}\n"),
             "test.yaml: unknown key 'perception.radius' (expected one of: fov_radius, position_error_bound, "

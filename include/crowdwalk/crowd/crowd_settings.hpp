@@ -2,13 +2,35 @@
 // defaults, its fields listed once in visit().
 #pragma once
 
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
 #include "crowdwalk/core/types.hpp"
 
 namespace crowdwalk::crowd {
 
+/// How the lateral speeds ṁʸ are drawn. The paper says both "speeds along y follow a normal
+/// distribution N(0, 0.2)" (§V) and "[−0.2, 0.2] m/s" (Table III); doc/results.md compares them.
+enum class LateralSpeedDistribution : std::uint8_t {
+  /// ṁʸ ~ N(0, lateral_speed_stddev), clipped to ±lateral_speed_clip when clip_lateral_speed.
+  kNormal,
+  /// ṁʸ ~ U[−lateral_speed_clip, lateral_speed_clip] (lateral_speed_stddev and
+  /// clip_lateral_speed are not read).
+  kUniform,
+};
+
+[[nodiscard]] std::string_view to_string(LateralSpeedDistribution distribution);
+/// "normal", "uniform"; nullopt for anything else.
+[[nodiscard]] std::optional<LateralSpeedDistribution> lateral_speed_distribution_from_string(std::string_view text);
+/// "normal, uniform" (messages).
+[[nodiscard]] std::string_view lateral_speed_distribution_names();
+
 /// M people placed uniformly over an axis-aligned area ahead of the robot, walking toward −x at
 /// velocity (−crowd_speed, ṁʸ), ṁʸ ~ N(0, lateral_speed_stddev) (clipped to ±lateral_speed_clip
-/// when clip_lateral_speed). Nobody starts within min_initial_distance of the robot at the origin.
+/// when clip_lateral_speed) or ṁʸ ~ U[−lateral_speed_clip, lateral_speed_clip]
+/// (lateral_speed_distribution). Nobody starts within min_initial_distance of the robot at the
+/// origin.
 struct CrowdSettings {
   /// M, number of people.
   Index size = 16;
@@ -19,8 +41,12 @@ struct CrowdSettings {
   /// Clip ṁʸ to [−lateral_speed_clip, lateral_speed_clip] [default: on; Table III gives
   /// [−0.2, 0.2]]. Clipping maps a draw beyond the bound to the bound (no redraw).
   bool clip_lateral_speed = true;
-  /// The clip bound > 0 [m/s]; read only when clip_lateral_speed.
+  /// The bound > 0 [m/s]: the clip of the normal draw (read only when clip_lateral_speed) or the
+  /// half-width of the uniform draw.
   double lateral_speed_clip = 0.2;
+  /// The law of ṁʸ [default: normal, the text of §V]. Added after crowd file version 1: a crowd
+  /// file without the line has the default, and the default is not written (crowd_io.hpp).
+  LateralSpeedDistribution lateral_speed_distribution = LateralSpeedDistribution::kNormal;
   /// Area of the initial positions [m], x ∈ [area_x_min, area_x_max), y ∈ [area_y_min, area_y_max)
   /// [default: the 10 m × 8 m area x ∈ [1, 11], y ∈ [−4, 4]].
   double area_x_min = 1.0;
@@ -58,6 +84,7 @@ struct CrowdSettings {
     f("lateral_speed_stddev", self.lateral_speed_stddev);
     f("clip_lateral_speed", self.clip_lateral_speed);
     f("lateral_speed_clip", self.lateral_speed_clip);
+    f("lateral_speed_distribution", self.lateral_speed_distribution);
     f("area_x_min", self.area_x_min);
     f("area_x_max", self.area_x_max);
     f("area_y_min", self.area_y_min);
