@@ -4,6 +4,9 @@
     compare.py tables RUNS_CSV [--strategy emergency-stop] [--by error_model,...] [--where column=value]
     compare.py fig4 RUNS_CSV [--where-r 6,8] [--where-speed 1,1.5]
     compare.py claims RUNS_CSV      (a Tables IV–V sweep: the claims of §V-B with verdicts)
+    compare.py early RUNS_CSV       (per strategy: failures whose first alarm is at t = 0, or before H)
+    compare.py falls RUNS_A RUNS_B  (Hierarchy 2's falls in two sweeps of the same crowds: when, which
+                                     side the robot went, and which crowds fall in both)
 
 `tables`: one table per group of the settings that vary besides the uncertainty pair (or the
 `--by` columns), each cell beside the paper's (Table IV(a) for emergency-stop, V(a) for
@@ -293,10 +296,56 @@ def claims(rows):
     print(f"\n{sum(verdicts)} of {len(verdicts)} claims reproduced")
 
 
+def early(rows):
+    """Failures that start with a threat at t = 0 (the first alarm in the first cycle) or come
+    before t = H, per strategy: what the crowd's near edge contributes to the failure rates."""
+    print("| strategy | runs | failures | first alarm at t = 0 | failure before t = H | runs with an alarm at t = 0 |")
+    print("|---|---|---|---|---|---|")
+    by_strategy = OrderedDict()
+    for r in rows:
+        by_strategy.setdefault(r["strategy"], []).append(r)
+    for strategy, runs in by_strategy.items():
+        failed = [r for r in runs if r["outcome"] != "success"]
+        at_zero = [r for r in failed if r["first_alarm_time"] != "" and num(r["first_alarm_time"]) == 0.0]
+        before_h = [r for r in failed if num(r["failure_time"]) < num(r["horizon"])]
+        alarmed = [r for r in runs if r["first_alarm_time"] != "" and num(r["first_alarm_time"]) == 0.0]
+        print(f"| {strategy} | {len(runs)} | {len(failed)} | {len(at_zero)} | {len(before_h)} | {len(alarmed)} |")
+
+
+def falls(rows_a, rows_b, strategy="relaxed-collisions"):
+    """Hierarchy 2's falls in two sweeps over the same crowds and pairs (e.g. the first support
+    right, then left): their timing, the side of the robot's final CoM, and the overlap."""
+    def fallen(rows):
+        out = {}
+        for r in rows:
+            if r["strategy"] == strategy and r["outcome"] == "fall":
+                out[(r["crowd_index"], r["position_error"], r["velocity_error"])] = r
+        return out
+    print("| sweep | falls | first alarm at t = 0 | at t = 2.0 s | final CoM y < 0 (right) | final CoM y > 0 (left) | steps = 1 |")
+    print("|---|---|---|---|---|---|---|")
+    sets = []
+    for name, rows in (("A", rows_a), ("B", rows_b)):
+        f = fallen(rows)
+        sets.append(set(f))
+        v = list(f.values())
+        print(f"| {name} | {len(v)} | {sum(num(r['first_alarm_time']) == 0.0 for r in v)} | "
+              f"{sum(num(r['failure_time']) == 2.0 for r in v)} | {sum(num(r['final_com_y']) < 0 for r in v)} | "
+              f"{sum(num(r['final_com_y']) > 0 for r in v)} | {sum(r['steps'] == '1' for r in v)} |")
+    print(f"\nruns (crowd, uncertainty pair) that fall in both sweeps: {len(sets[0] & sets[1])}")
+
+
 def main(argv):
-    if len(argv) < 3 or argv[1] not in ("tables", "fig4", "claims"):
+    if len(argv) < 3 or argv[1] not in ("tables", "fig4", "claims", "early", "falls"):
         sys.exit(__doc__)
+    if argv[1] == "falls":
+        if len(argv) != 4:
+            sys.exit(__doc__)
+        falls(read(argv[2]), read(argv[3]))
+        return
     rows = read(argv[2])
+    if argv[1] == "early":
+        early(rows)
+        return
     if argv[1] == "fig4":
         args = argv[3:]
         while args:  # --where-r 6,8 --where-speed 1,1.5: a subset of the runs

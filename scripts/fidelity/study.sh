@@ -3,7 +3,8 @@
 # study"): each step runs its sweep variants (scenarios/fidelity/) and prints the comparison with
 # the paper. A step's sweep folder is resumed when it exists, so a rerun only reports.
 #
-#   scripts/fidelity/study.sh STEP     STEP: error-model | after-stop | dmax | d0 | fig4 |
+#   scripts/fidelity/study.sh STEP     STEP: error-model | after-stop | dmax | d0 |
+#                                            lateral-speeds | area | first-support | fig4 |
 #                                            held-out | all
 #
 # Environment: CROWDWALK (the program, default build/apps/crowdwalk/crowdwalk), OUT (the study's
@@ -59,6 +60,30 @@ step() {
     d0)           # 4. the planning distance d0 of eq. (9) (and the collision test), no uncertainty
       sweep ../d0-sensitivity.yaml d0
       compare tables "$out/d0/runs.csv" --strategy emergency-stop --by d0 ;;
+    lateral-speeds)  # 5. the law of the crowd's lateral speeds on Table IV(a), with the set of steps 1-4
+      sweep ../paper-tables.yaml tables
+      echo "## N(0, 0.2) clipped to ±0.2 m/s [shipped] (paper-tables.yaml)"
+      compare tables "$out/tables/runs.csv" --strategy emergency-stop --by ""
+      sweep s5-lateral-uniform.yaml s5-lateral-uniform
+      echo "## uniform in [-0.2, 0.2] m/s (Table III's range as the law)"
+      compare tables "$out/s5-lateral-uniform/runs.csv" --strategy emergency-stop --by ""
+      sweep s5-lateral-normal.yaml s5-lateral-normal
+      echo "## N(0, 0.2) without the clip (the text of §V alone)"
+      compare tables "$out/s5-lateral-normal/runs.csv" --strategy emergency-stop --by "" ;;
+    area)         # 6. where the 10 m x 8 m area lies: its near edge 1 m [shipped], 2 m, 3 m ahead
+      sweep ../paper-tables.yaml tables
+      /usr/bin/python3 "$here/compare.py" early "$out/tables/runs.csv"
+      for x0 in 2 3; do
+        sweep "s6-area-x$x0.yaml" "s6-area-x$x0"
+        echo "## area x in [$x0, $((x0 + 10))] m: Table IV(a) (the choice)"
+        compare tables "$out/s6-area-x$x0/runs.csv" --strategy emergency-stop --by ""
+        echo "## area x in [$x0, $((x0 + 10))] m: Table V(a) (not used for the choice)"
+        compare tables "$out/s6-area-x$x0/runs.csv" --strategy relaxed-collisions --by ""
+      done ;;
+    first-support)  # 7. diagnosis of Hierarchy 2's falls: the first single support, right [shipped] or left
+      sweep ../paper-tables.yaml tables
+      sweep s7-first-support-left.yaml s7-first-support-left
+      compare falls "$out/tables/runs.csv" "$out/s7-first-support-left/runs.csv" ;;
     fig4)         # 5. the Fig. 4 claims with the chosen set, 100 crowds
       sweep ../paper-fig4.yaml fig4
       compare fig4 "$out/fig4/runs.csv" ;;
@@ -68,11 +93,13 @@ step() {
       compare tables "$out/tables/runs.csv" --strategy relaxed-collisions --by ""
       compare claims "$out/tables/runs.csv" ;;
     all)
-      for s in error-model after-stop dmax d0 fig4 held-out; do echo "# step $s"; step "$s"; done ;;
-    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, fig4, held-out or all)" >&2
+      for s in error-model after-stop dmax d0 lateral-speeds area first-support fig4 held-out; do
+        echo "# step $s"; step "$s"
+      done ;;
+    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, fig4, held-out or all)" >&2
        exit 2 ;;
   esac
 }
 
-[ $# -eq 1 ] || { sed -n 2,12p "$0" >&2; exit 2; }
+[ $# -eq 1 ] || { sed -n 2,13p "$0" >&2; exit 2; }
 step "$1"
