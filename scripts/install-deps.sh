@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages crowdwalk needs that are missing (as root; a no-op when all
 # are present). The list is the single source of what the project needs beyond a base system:
 # checked on a minimal debootstrap of bookworm (doc/fresh-machine.md), where it is enough to
-# build, test and run the demo. No Python is needed for any of these.
+# build, test and run the demo.
 set -euo pipefail
 packages=(
   build-essential cmake                         # g++ 12, make, CMake 3.25 (with ctest)
@@ -11,6 +11,8 @@ packages=(
   chromium                                      # headless browser for the viewer's page test (tests/viewer)
   python3 python3-matplotlib                    # /usr/bin/python3: the viewer's browser/figure tests and the still figure
                                                 # (and crowdwalk report's plots, scripts/report/plots.py)
+  pybind11-dev python3-pybind11 python3-dev       # the Python module crowdwalk (python/, doc/python.md), for /usr/bin/python3
+  python3-numpy python3-pytest                  # its arrays and its tests (ctest python_*)
   slurm-wlm munge                               # the eval module's loopback Slurm test (scripts/slurm/test-slurm-loopback.sh)
   clang libfuzzer-14-dev                        # the sanitizer build and the fuzz harnesses (scripts/sanitize.sh, scripts/fuzz.sh)
 )
