@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   crowdwalk::app::add_report_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // A command's own exit code (e.g. 130 for an interrupted sweep), already reported by it.
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
     // --help and --version are "errors" with code 0; every other parse error (an unknown option, a
     // missing or malformed value) is bad input like any other: exit 2 with the house's prefix.
