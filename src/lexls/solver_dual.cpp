@@ -51,7 +51,7 @@ bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch) {
 void DualPath::reserve(Index cap_n, Index cap_m) {
   // New buffers first, taken only when all exist: a failed allocation changes nothing.
   Vector c(cap_n), lambda(cap_n), r(cap_n), uc(cap_n), u(cap_n);
-  Matrix l(cap_n, cap_n);
+  Matrix l(cap_n, cap_n), gram(cap_n, cap_n);
   Matrix j = Matrix::Zero(cap_n, cap_n);
   RowMatrix a(cap_m, cap_n);
   // The kept factors survive a change of capacity that still holds them (their values are
@@ -68,9 +68,13 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   dual_uc.swap(uc);
   dual_u.swap(u);
   chol_l.swap(l);
+  chol_g.swap(gram);
   chol_j.swap(j);
   chol_a.swap(a);
-  if (!keep) chol_n = chol_rows = 0;
+  if (!keep) {
+    chol_n = chol_rows = 0;
+    chol_reg = 0.0;
+  }
 }
 
 // ------------------------------------------------------------------ the dual path
@@ -135,15 +139,93 @@ bool DualPath::dual_factor(Index begin) {
       lead = c;
     }
   }
+  // A regularized factor (below) is kept only whole: the same rows give the same G, whose
+  // unregularized factorization fails the same way, and the same δ².
+  const bool kept_regularized = chol_reg > 0.0 && lead == ws.n && chol_n == ws.n;
+  if (chol_reg > 0.0 && !kept_regularized) lead = 0;
   ws.info.dual_factor_kept = lead;
+  auto l = chol_l.topLeftCorner(ws.n, ws.n);
+  dual_c.head(ws.n).noalias() = ws.h->A.middleRows(begin, rows).transpose() * ws.lo.segment(begin, rows);
+  if (!kept_regularized) {
+    dual_gram(begin, lead);
+    ++ws.info.refactorizations;
+    // The lower triangle of G, for a second try when G is not clearly positive definite.
+    if (lead == 0) {
+      for (Index j = 0; j < ws.n; ++j) chol_g.col(j).segment(j, ws.n - j) = l.col(j).segment(j, ws.n - j);
+    }
+    chol_reg = 0.0;
+    bool factored = cholesky_lower(l, ws.n, lead, ws.d);
+    if (factored) {
+      const auto diag = l.diagonal().cwiseAbs();
+      factored = diag.minCoeff() > kNormalConditioning * diag.maxCoeff();
+    }
+    if (!factored) {
+      // G is singular or too ill-conditioned for the normal equations (a last level that does
+      // not determine every variable, as in LexLS's 88-variable file): factor G + δ²I instead,
+      // δ² = kDualRegularization × G's largest diagonal entry. The dual method then solves the
+      // regularized QP; dual_refine iterates to the unregularized optimum on its active set
+      // (proximal-point steps), and abandons the path if that does not converge.
+      if (lead > 0) {
+        lead = 0;
+        ws.info.dual_factor_kept = 0;
+        dual_gram(begin, 0);
+      } else {
+        for (Index j = 0; j < ws.n; ++j) l.col(j).segment(j, ws.n - j) = chol_g.col(j).segment(j, ws.n - j);
+      }
+      chol_reg = kDualRegularization * l.diagonal().maxCoeff();
+      if (!(chol_reg > 0.0) || !std::isfinite(chol_reg)) {
+        chol_n = 0;
+        chol_reg = 0.0;
+        return false;
+      }
+      l.diagonal().array() += chol_reg;
+      ++ws.info.refactorizations;
+      if (!cholesky_lower(l, ws.n, 0, ws.d)) {
+        chol_n = 0;
+        chol_reg = 0.0;
+        return false;
+      }
+    }
+    // Keep what L was computed from (the columns that changed).
+    for (Index r = 0; r < rows; ++r) {
+      chol_a.row(r).segment(lead, ws.n - lead) = ws.h->A.row(begin + r).segment(lead, ws.n - lead);
+    }
+    chol_n = ws.n;
+    chol_rows = rows;
+    // J₀ = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
+    //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
+    // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
+    // kept: computed by the same operations from the same L₁₁.
+    auto j = chol_j.topLeftCorner(ws.n, ws.n);
+    for (Index i = lead; i < ws.n; ++i) {
+      auto col = j.col(i);
+      col.setZero();
+      col[i] = 1.0;
+      for (Index q = 0; q < i; ++q) {
+        const double liq = l(i, q);
+        if (liq != 0.0) col.head(q + 1) -= liq * j.col(q).head(q + 1);
+      }
+      col.head(i + 1) /= l(i, i);
+    }
+  }
+  // The unconstrained minimum, in u = Lᵀx: ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
+  to_u(dual_c.head(ws.n), dual_uc.head(ws.n));
+  to_x(dual_uc.head(ws.n), ws.x.head(ws.n));
+  ws.q_identity = false;  // Q holds the active basis Q̂₁ from here on
+  ws.k = 0;
+  return true;
+}
+
+// G's rows [lead, n) into chol_l's lower triangle (the leading lead × lead block is left as it
+// is), entry by entry: G_ij += a_i a_j over the last level's rows with both nonzero, in row
+// order. Rows with no nonzero in columns [lead, n) add nothing there. A row's nonzeros go to
+// pivot (indices) and basic_z (values), scratch here.
+void DualPath::dual_gram(Index begin, Index lead) {
   auto l = chol_l.topLeftCorner(ws.n, ws.n);
   for (Index j = 0; j < ws.n; ++j) {
     const Index from = std::max(j, lead);
     l.col(j).segment(from, ws.n - from).setZero();
   }
-  // G's rows [lead, n), entry by entry: G_ij += a_i a_j over the rows with both nonzero, in
-  // row order. Rows with no nonzero in columns [lead, n) add nothing there. A row's nonzeros
-  // go to pivot (indices) and basic_z (values), scratch here.
   for (Index i = begin; i < ws.m; ++i) {
     const Index sv = ws.simple_var[static_cast<std::size_t>(i)];
     if (sv >= 0) {
@@ -169,43 +251,6 @@ bool DualPath::dual_factor(Index begin) {
       }
     }
   }
-  dual_c.head(ws.n).noalias() = ws.h->A.middleRows(begin, rows).transpose() * ws.lo.segment(begin, rows);
-  ++ws.info.refactorizations;
-  const bool factored = cholesky_lower(l, ws.n, lead, ws.d);
-  // Keep what L was computed from (the columns that changed), or nothing.
-  if (factored) {
-    for (Index r = 0; r < rows; ++r) {
-      chol_a.row(r).segment(lead, ws.n - lead) = ws.h->A.row(begin + r).segment(lead, ws.n - lead);
-    }
-    chol_n = ws.n;
-    chol_rows = rows;
-  } else {
-    chol_n = 0;
-    return false;
-  }
-  const auto diag = l.diagonal().cwiseAbs();
-  if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
-  // J₀ = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
-  //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
-  // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
-  // kept: computed by the same operations from the same L₁₁.
-  auto j = chol_j.topLeftCorner(ws.n, ws.n);
-  for (Index i = lead; i < ws.n; ++i) {
-    auto col = j.col(i);
-    col.setZero();
-    col[i] = 1.0;
-    for (Index q = 0; q < i; ++q) {
-      const double liq = l(i, q);
-      if (liq != 0.0) col.head(q + 1) -= liq * j.col(q).head(q + 1);
-    }
-    col.head(i + 1) /= l(i, i);
-  }
-  // The unconstrained minimum, in u = Lᵀx: ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
-  to_u(dual_c.head(ws.n), dual_uc.head(ws.n));
-  to_x(dual_uc.head(ws.n), ws.x.head(ws.n));
-  ws.q_identity = false;  // Q holds the active basis Q̂₁ from here on
-  ws.k = 0;
-  return true;
 }
 
 // The dual active-set method on the QP above. True when x is its solution and passed
@@ -434,29 +479,52 @@ double DualPath::dual_bound(Index c) const {
 // active inequality's multiplier, recomputed from x, of the right sign (dual tolerance,
 // scaled as in iterate). The step: with r₁ = A_Pᵀ(b − A_P x) + N λ and r₂ = b_N − Nᵀx,
 // Δx = J₁ T⁻ᵀ r₂ + J₂ J₂ᵀ r₁ (the KKT solve in the coordinates u = Lᵀx).
+//
+// With a regularized factor (L Lᵀ = G + δ²I, G singular) the same step is one proximal-point
+// step z ← (H + δ²I)⁻¹(g + δ² z) on the active set, which converges to the unregularized
+// optimum there at the rate δ²/(μ + δ²) on a direction of curvature μ (and leaves directions
+// of no curvature, where the optimum is not unique, where the regularized minimum put them:
+// the least-norm choice). It is repeated, the multipliers taken from x each time
+// (T λ = Q̂₁ᵀ J₀ᵀ A_Pᵀ v, so that ρ is the free part of −J₀ᵀ A_Pᵀ v), until the step is
+// below kDualRefineConverged × max(1, ‖x‖), at most kDualRefineSteps times; a step that does
+// not at least halve abandons the path (a curvature too small to refine against δ).
 bool DualPath::dual_refine(Index top_end) {
   const Index count = ws.m - top_end;
   const auto a_last = ws.h->A.middleRows(top_end, count);
-  ws.dy.segment(top_end, count).noalias() = a_last * ws.x.head(ws.n);
-  ws.dy.segment(top_end, count) -= ws.lo.segment(top_end, count);  // v = A_P x − b
-  ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
-  ws.g.head(ws.n) *= -1.0;
-  for (Index c = 0; c < ws.k; ++c) {
-    const Index row = ws.active_row[static_cast<std::size_t>(c)];
-    const double sgn = dual_sign(c);
-    ws.g.head(ws.n) += (sgn * dual_lambda[c]) * ws.h->A.row(row).transpose();
-    ws.mu[c] = dual_bound(c) - sgn * ws.row_dot(row, ws.x);
-  }
-  ws.T.topLeftCorner(ws.k, ws.k).transpose().triangularView<Eigen::Lower>().solveInPlace(ws.mu.head(ws.k));
-  // Δx = J₀ (ρ + Q̂₁ (T⁻ᵀ r₂ − Q̂₁ᵀ ρ)), ρ = J₀ᵀ r₁.
   const auto q1 = ws.Q.topLeftCorner(ws.n, ws.k);
-  to_u(ws.g.head(ws.n), dual_u.head(ws.n));
-  ws.z.head(ws.k).noalias() = q1.transpose() * dual_u.head(ws.n);
-  ws.mu.head(ws.k) -= ws.z.head(ws.k);
-  dual_u.head(ws.n).noalias() += q1 * ws.mu.head(ws.k);
-  to_x(dual_u.head(ws.n), ws.dx.head(ws.n));
-  ws.x.head(ws.n) += ws.dx.head(ws.n);
-  if (!ws.x.head(ws.n).allFinite()) return false;
+  const Index steps = chol_reg > 0.0 ? kDualRefineSteps : 1;
+  double previous = kInfinity;
+  bool converged = steps == 1;
+  for (Index step = 0; step < steps; ++step) {
+    ws.dy.segment(top_end, count).noalias() = a_last * ws.x.head(ws.n);
+    ws.dy.segment(top_end, count) -= ws.lo.segment(top_end, count);  // v = A_P x − b
+    ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
+    ws.g.head(ws.n) *= -1.0;
+    for (Index c = 0; c < ws.k; ++c) {
+      const Index row = ws.active_row[static_cast<std::size_t>(c)];
+      const double sgn = dual_sign(c);
+      if (step == 0) ws.g.head(ws.n) += (sgn * dual_lambda[c]) * ws.h->A.row(row).transpose();
+      ws.mu[c] = dual_bound(c) - sgn * ws.row_dot(row, ws.x);
+    }
+    ws.T.topLeftCorner(ws.k, ws.k).transpose().triangularView<Eigen::Lower>().solveInPlace(ws.mu.head(ws.k));
+    // Δx = J₀ (ρ + Q̂₁ (T⁻ᵀ r₂ − Q̂₁ᵀ ρ)), ρ = J₀ᵀ r₁.
+    to_u(ws.g.head(ws.n), dual_u.head(ws.n));
+    ws.z.head(ws.k).noalias() = q1.transpose() * dual_u.head(ws.n);
+    ws.mu.head(ws.k) -= ws.z.head(ws.k);
+    dual_u.head(ws.n).noalias() += q1 * ws.mu.head(ws.k);
+    to_x(dual_u.head(ws.n), ws.dx.head(ws.n));
+    ws.x.head(ws.n) += ws.dx.head(ws.n);
+    if (!ws.x.head(ws.n).allFinite()) return false;
+    if (steps == 1) break;
+    const double size = ws.dx.head(ws.n).norm();
+    if (size <= kDualRefineConverged * std::max(1.0, ws.x.head(ws.n).norm())) {
+      converged = true;
+      break;
+    }
+    if (size > 0.5 * previous) break;
+    previous = size;
+  }
+  if (!converged) return false;
   // Every row at the final x, in one product: the checks below, and the result (dual_solve's
   // caller reads y).
   ws.y.head(ws.m).noalias() = ws.h->A * ws.x.head(ws.n);

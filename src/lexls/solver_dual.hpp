@@ -20,7 +20,10 @@ class DualPath {
   // holds them. Strong guarantee: when an allocation fails, nothing has changed.
   void reserve(Index cap_n, Index cap_m);
   // Forgets the kept factors (the next solve factors G whole, as a fresh Solver).
-  void forget() { chol_n = chol_rows = 0; }
+  void forget() {
+    chol_n = chol_rows = 0;
+    chol_reg = 0.0;
+  }
   // The last level qualifies: all equality rows, at least n of them (the Gram matrix's rank).
   [[nodiscard]] bool dual_eligible() const;
   // The dual active-set method. True when x is the QP's solution and passed the final checks
@@ -29,6 +32,7 @@ class DualPath {
 
  private:
   bool dual_factor(Index begin);
+  void dual_gram(Index begin, Index lead);
 
   // Between the dual path's coordinates u = Lᵀx and x: ũ = L⁻¹ v = J₀ᵀ v maps a normal or a
   // gradient v to u-space, x = L⁻ᵀ u = J₀ u a point or direction back (J₀ = L⁻ᵀ, upper).
@@ -67,6 +71,8 @@ class DualPath {
   // The factors of G = A_Pᵀ A_P, kept from one solve to the next (dual_factor):
   Matrix chol_l;                   // (n × n) L (lower triangle)
   Matrix chol_j;                   // (n × n) J₀ = L⁻ᵀ (upper triangle; zero below, always)
+  Matrix chol_g;                   // (n × n) scratch: G's lower triangle, for a regularized retry
+  double chol_reg = 0.0;           // δ² when L is the factor of G + δ²I (G singular), else 0
   RowMatrix chol_a;                // (m × n) the last level's rows they were computed from
   Index chol_n = 0, chol_rows = 0; // their size; chol_n = 0: nothing kept
 };

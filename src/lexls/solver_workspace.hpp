@@ -78,6 +78,9 @@ inline constexpr double kRefineFactor = 1e4;             // see LevelSolver::ite
 inline constexpr double kNormalConditioning = 1e-4;      // see cholesky_r
 inline constexpr double kBulkDropFraction = 0.5;         // see LevelSolver::iterate (hard drops, warm)
 inline constexpr Index kWarmBudgetPerRow = 2;            // see Solver::solve_impl (a warm start gives up)
+inline constexpr double kDualRegularization = 1e-10;      // see DualPath::dual_factor (G singular)
+inline constexpr Index kDualRefineSteps = 12;            // see DualPath::dual_refine (G regularized)
+inline constexpr double kDualRefineConverged = 1e-12;    // see DualPath::dual_refine (G regularized)
 inline constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see DualPath::project
 
 struct Workspace {

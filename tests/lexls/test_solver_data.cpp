@@ -179,6 +179,10 @@ TEST(LexlsSolverData, WalkingMpcNoWorseThanStoredSolution) {
   Solver solver;
   const Result cold = solver.solve(h);
   EXPECT_EQ(contract_errors(h, cold), "");
+  // The last level (97 equalities of rank 71) leaves G = A_Pᵀ A_P singular, yet every level
+  // above is satisfiable: the dual path solves it, with G regularized (doc/solver.md).
+  EXPECT_TRUE(cold.info.dual_path);
+  EXPECT_FALSE(cold.info.dual_abandoned);
   const Vector ours = recomputed_levels(h, cold);
   // Level by level in order: at the first level that differs by more than 1e-7·max(1, theirs),
   // ours must be the smaller.
@@ -191,8 +195,15 @@ TEST(LexlsSolverData, WalkingMpcNoWorseThanStoredSolution) {
   EXPECT_TRUE(cc.ok()) << cc.describe() << "\n" << describe_levels(cert.ours, cert.oracle);
   // Warm started from the file's guess (x and working set): the same optimum.
   if (problem.solution_guess.has_value()) {
-    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set});
+    const WarmStart guess{*problem.solution_guess, problem.working_set};
+    const Result& warm = solver.solve(h, guess);
     EXPECT_EQ(contract_errors(h, warm), "");
+    EXPECT_TRUE(warm.info.dual_path);
+    // The regularized factor is kept whole (the same rows): bitwise a fresh Solver's answer.
+    EXPECT_EQ(warm.info.dual_factor_kept, 88);
+    Solver fresh;
+    EXPECT_TRUE(testing::bitwise_equal(warm, fresh.solve(h, guess)));
+    EXPECT_EQ(fresh.result().info.dual_factor_kept, 0);
     const auto same = compare_lexicographic(recomputed_levels(h, warm), ours, kTol);
     EXPECT_EQ(same.first_difference, -1) << same.describe();
   }
