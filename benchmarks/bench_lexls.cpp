@@ -9,7 +9,8 @@
 //   bench_lexls --report [--repetitions=20] [--report-json=FILE]
 //                                               a plain std::chrono pass outside Google
 //                                               Benchmark: per-file times, then median / p95
-//                                               over the files, printed as a Markdown table
+//                                               over the files, printed as a Markdown table,
+//                                               then issue 20's table against LexLS's figures
 // Extra flags for both: --random-problems=K (default 20), --seed=S (default 2016).
 // Shared data: $CROWDWALK_SHARED_DIR if set, else the folder configured by CMake.
 //
@@ -779,6 +780,58 @@ void write_json(const std::string& path, const std::vector<Row>& rows, int repet
   out << "\n]}\n";
 }
 
+// LexLS's published figures (doc/benchmarks.md §1.4; LexLS is not built here): cold and warm
+// medians in µs, 0 where there is none.
+struct LexlsReference {
+  const char* cold_row;  // the report row of our cold solve
+  const char* warm_row;  // and of our warm solve, or nullptr
+  double cold_us, warm_us;
+  const char* source;
+};
+constexpr LexlsReference kLexlsReferences[] = {
+    {"mpc-sequence/emergency-stop/cold", "mpc-sequence/emergency-stop/warm_sample", 1800.0, 210.0,
+     "sequence README; warm: drifting sequence, solver-notes.md"},
+    {"mpc-sequence/relaxed-collisions/cold", "mpc-sequence/relaxed-collisions/warm_sample", 3700.0, 210.0,
+     "sequence README; warm: drifting sequence, solver-notes.md"},
+    {"mpc-sequence/relaxed-all/cold", "mpc-sequence/relaxed-all/warm_sample", 8600.0, 210.0,
+     "sequence README; warm: drifting sequence, solver-notes.md"},
+    {"random/conflicting-40x530x20/cold", nullptr, 60000.0, 0.0, "solver-notes.md (~60 ms)"},
+    {"lexls-88/walking_mpc_88vars_5levels/cold", "lexls-88/walking_mpc_88vars_5levels/warm_file", 4800.0, 400.0,
+     "issue 20 (side by side, loaded machine)"},
+};
+
+// Issue 20's table: our medians (this run) against LexLS's published figures.
+void print_lexls_table(const std::vector<Row>& rows) {
+  auto find = [&](const char* name) -> const Row* {
+    if (name == nullptr) return nullptr;
+    for (const Row& r : rows) {
+      if (r.name == name && r.error.empty() && !r.time_us.empty()) return &r;
+    }
+    return nullptr;
+  };
+  std::cout << "\nAgainst LexLS (its figures are published ones, doc/benchmarks.md §1.4, not measured in this run):\n\n"
+            << "| workload | cold µs | cold iter. | LexLS cold µs | × LexLS cold | warm | warm µs | warm iter. | "
+               "LexLS warm µs | × LexLS warm | LexLS source |\n"
+            << "|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|\n";
+  for (const LexlsReference& ref : kLexlsReferences) {
+    const Row* cold = find(ref.cold_row);
+    const Row* warm = find(ref.warm_row);
+    if (cold == nullptr) continue;
+    const std::string& name = cold->family;  // not the group: benchmarks/ab.sh greps the rows above by it
+    const double cold_us = quantile(cold->time_us, 0.5);
+    std::cout << "| " << name << " | " << fmt(cold_us) << " | " << fmt(quantile(cold->iterations, 0.5), 0) << " | "
+              << fmt(ref.cold_us, 0) << " | " << fmt(ref.cold_us / cold_us) << "× | ";
+    if (warm != nullptr && ref.warm_us > 0.0) {
+      const double warm_us = quantile(warm->time_us, 0.5);
+      std::cout << warm->mode << " | " << fmt(warm_us) << " | " << fmt(quantile(warm->iterations, 0.5), 0) << " | "
+                << fmt(ref.warm_us, 0) << " | " << fmt(ref.warm_us / warm_us) << "× | ";
+    } else {
+      std::cout << "– | | | | | ";
+    }
+    std::cout << ref.source << " |\n";
+  }
+}
+
 int run_report() {
   std::vector<Row> rows;
   for (const auto& key : all_workload_keys()) rows.push_back(measure(workload(key), g_options.repetitions));
@@ -798,6 +851,7 @@ int run_report() {
               << fmt(quantile(r.iterations, 0.5), 0) << " | " << fmt(quantile(r.iterations, 0.95), 1) << " | "
               << fmt(quantile(r.updates, 0.5), 0) << " | " << r.failures << " | " << r.mismatches << " |\n";
   }
+  print_lexls_table(rows);
   if (!g_options.report_json.empty()) write_json(g_options.report_json, rows, g_options.repetitions);
   return 0;
 }

@@ -260,11 +260,24 @@ bool DualPath::dual_solve(std::span<const RowState> guess) {
   if (!dual_factor(top_end)) return false;
   for (Index i = 0; i < top_end; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kInactive;
   for (Index i = top_end; i < ws.m; ++i) ws.status[static_cast<std::size_t>(i)] = Row::kObjEquality;
-  // Equality rows first: with no inequality active yet, they join by full steps (nothing
-  // gives way).
+  // Equality rows first, all together: with no inequality active, nothing gives way, so each
+  // joins by its Gram-Schmidt step alone (no step of x, no iteration), and x then goes to the
+  // minimum on their set at once (dual_point): the point that full steps one row at a time
+  // reach, for one solve instead of one per row. A row dependent on the equalities before it is
+  // implied by them where it holds (kImplicitEquality), else they are inconsistent.
+  bool equalities = false;
   for (Index i = 0; i < top_end; ++i) {
     if (ws.lo[i] != ws.up[i]) continue;
-    if (!dual_add(i, 1.0, ws.lo[i], /*equality=*/true)) return false;
+    equalities = true;
+    const bool joined = dual_append(i, dual_project(i, 1.0));
+    ws.status[static_cast<std::size_t>(i)] = joined ? Row::kHardEquality : Row::kImplicitEquality;
+  }
+  if (equalities) {
+    dual_point();
+    for (Index i = 0; i < top_end; ++i) {
+      if (ws.status[static_cast<std::size_t>(i)] != Row::kImplicitEquality) continue;
+      if (!(std::abs(ws.row_dot(i, ws.x) - ws.lo[i]) <= ws.feas_tol(i))) return false;
+    }
   }
   if (!guess.empty() && !dual_seed(top_end, guess)) return false;
   for (;;) {
@@ -409,10 +422,8 @@ void DualPath::dual_point() {
 // or where an active inequality's multiplier reaches zero (partial step: that one leaves,
 // and p is tried again). False when p cannot join: dependent on the active rows with none
 // able to give way, which proves the constraints inconsistent (or the iteration limit).
-// An equality row (sign = 1, b its value; they join before any inequality, so nothing gives
-// way) takes one full step of either sign to n·x = b; if it is dependent on the active rows
-// it is implied by them when it holds at x (kImplicitEquality), else inconsistent.
-bool DualPath::dual_add(Index p, double sign, double bound, bool equality) {
+// (Equality rows join before, all at once: dual_solve.)
+bool DualPath::dual_add(Index p, double sign, double bound) {
   double lambda_p = 0.0;
   for (;;) {
     if (ws.info.iterations >= ws.iteration_limit) return false;
@@ -420,11 +431,6 @@ bool DualPath::dual_add(Index p, double sign, double bound, bool equality) {
     const double free_sq = split.free_norm * split.free_norm;
     const bool dependent = dual_dependent(split);
     const double slack = sign * ws.row_dot(p, ws.x) - bound;  // < 0: not met yet (an inequality)
-    if (dependent && equality) {
-      if (!(std::abs(slack) <= ws.feas_tol(p))) return false;
-      ws.status[static_cast<std::size_t>(p)] = Row::kImplicitEquality;
-      return true;
-    }
     dual_r.head(ws.k) = ws.w.head(ws.k);
     ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(dual_r.head(ws.k));
     double t_partial = kInfinity;
@@ -437,7 +443,7 @@ bool DualPath::dual_add(Index p, double sign, double bound, bool equality) {
         drop = c;
       }
     }
-    const double t_full = dependent ? kInfinity : (equality ? -slack : std::max(-slack, 0.0)) / free_sq;
+    const double t_full = dependent ? kInfinity : std::max(-slack, 0.0) / free_sq;
     const double t = std::min(t_partial, t_full);
     if (!std::isfinite(t)) return false;  // nothing gives way: inconsistent
     if (!dependent) {  // z = J₂ J₂ᵀ n = L⁻ᵀ (ũ − Q̂₁ Q̂₁ᵀ ũ) = J₀ dual_u
@@ -449,8 +455,7 @@ bool DualPath::dual_add(Index p, double sign, double bound, bool equality) {
     ++ws.info.iterations;
     if (t_full <= t_partial) {
       if (!dual_append(p, split)) return false;
-      ws.status[static_cast<std::size_t>(p)] =
-          equality ? Row::kHardEquality : (sign < 0.0 ? Row::kHardUpper : Row::kHardLower);
+      ws.status[static_cast<std::size_t>(p)] = sign < 0.0 ? Row::kHardUpper : Row::kHardLower;
       dual_lambda[ws.k - 1] = lambda_p;
       return true;
     }

@@ -59,7 +59,7 @@ class DualPath {
   bool dual_append(Index i, const Split& split);
   bool dual_seed(Index top_end, std::span<const RowState> guess);
   void dual_point();
-  bool dual_add(Index p, double sign, double bound, bool equality = false);
+  bool dual_add(Index p, double sign, double bound);
   [[nodiscard]] double dual_sign(Index c) const;
   [[nodiscard]] double dual_bound(Index c) const;
   bool dual_refine(Index top_end);
