@@ -53,7 +53,7 @@ find_package(CLI11 REQUIRED)
 # Warnings for every target of this project (not exported to consumers).
 add_library(crowdwalk_warnings INTERFACE)
 target_compile_options(crowdwalk_warnings INTERFACE -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
-                       -Wno-restrict  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>  # GCC 12 false positives in std::string concatenation (GCC bug 105329)
                        $<$<BOOL:${CROWDWALK_WARNINGS_AS_ERRORS}>:-Werror>)
 
 # One library target per module; dependencies run one way:
