@@ -402,6 +402,9 @@ Matrix row_space_basis(const Matrix& M, double tau) {
 /// Rows of `reduced` (= original · Z) whose norm is rounding noise relative to the original
 /// row are set to zero: they are constant on the feasible affine set.
 void zero_noise_rows(const Matrix& original, Matrix& reduced) {
+  // No column (no freedom left): nothing to zero, and a row of an empty matrix would be taken at
+  // an offset from its null data (undefined behaviour, UBSan's "non-zero offset to null pointer").
+  if (reduced.cols() == 0) return;
   for (Index i = 0; i < reduced.rows(); ++i) {
     if (reduced.row(i).norm() <= 1e-11 * original.row(i).norm()) reduced.row(i).setZero();
   }
@@ -572,7 +575,7 @@ IpmResult solve_level_qp(const LevelQp& qp, const IpmSettings& settings) {
   Matrix Bh = Bz * W, Gh = Gz * W, Fh = Fz * W;
   // Normalize hard rows (does not change their feasible set).
   for (Index i = 0; i < p; ++i) {
-    const double norm = Gh.row(i).norm();
+    const double norm = r > 0 ? Gh.row(i).norm() : 0.0;  // no row of an empty matrix (zero_noise_rows)
     if (norm > 0.0) {
       Gh.row(i) /= norm;
       glo[i] /= norm;
@@ -587,7 +590,7 @@ IpmResult solve_level_qp(const LevelQp& qp, const IpmSettings& settings) {
   // Normalize soft rows too, keeping their weight: dist(f·y, [lo, hi])² = ‖f‖² dist(f̂·y, [lo, hi]/‖f‖)².
   Vector weight = Vector::Ones(q);
   for (Index i = 0; i < q; ++i) {
-    const double norm = Fh.row(i).norm();
+    const double norm = r > 0 ? Fh.row(i).norm() : 0.0;
     if (norm > 0.0) {
       weight[i] = norm * norm;
       Fh.row(i) /= norm;
