@@ -63,7 +63,7 @@ void compare(const CompareOptions& options) {
     if (s.collision_robot_velocity) std::snprintf(velocity, sizeof velocity, "%.3f", *s.collision_robot_velocity);
     std::printf("%-20s %-9s %-15s %8s %8s %9s %8td %10.0f %10.0f %9s\n", name.c_str(),
                 std::string(sim::to_string(s.outcome)).c_str(),
-                s.failure_type == sim::FailureType::kNone ? "-" : std::string(sim::to_string(s.failure_type)).c_str(),
+                s.failure_type.empty() ? "-" : s.failure_type.c_str(),
                 time_text(s.failure_time).c_str(), time_text(s.first_alarm_time).c_str(),
                 sim::is_failure(s.outcome) ? time_text(s.anticipation_time).c_str() : "-", s.alarm_cycles,
                 s.solve_time_median_us, s.solve_time_p95_us, velocity);

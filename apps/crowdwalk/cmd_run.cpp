@@ -124,13 +124,13 @@ void run_scenario(const RunOptions& options) {
   std::printf("strategy %s, seed %llu, crowd: %s (%td people)\n", s.strategy.empty() ? "none" : s.strategy.c_str(),
               static_cast<unsigned long long>(s.seed), std::string(sim::to_string(scenario.crowd.source)).c_str(),
               s.crowd_size);
-  if (s.failure_type != sim::FailureType::kNone) {
-    std::printf("failure: %s at t = %.1f s", std::string(sim::to_string(s.failure_type)).c_str(), *s.failure_time);
+  if (!s.failure_type.empty()) {
+    std::printf("failure: %s at t = %.1f s", s.failure_type.c_str(), *s.failure_time);
     if (s.collided_person) {
       std::printf(" with person %td (robot velocity toward the person %.3f m/s, person's %.3f m/s)", *s.collided_person,
                   *s.collision_robot_velocity, *s.collision_person_velocity);
     }
-    std::printf("; anticipation time %.1f s\n", s.anticipation_time);
+    std::printf("; anticipation time %.1f s\n", s.anticipation_time.value_or(0.0));
   }
   if (s.first_alarm_time) {
     std::printf("first alarm at t = %.1f s (%td alarm cycles%s)\n", *s.first_alarm_time, s.alarm_cycles,
@@ -139,7 +139,7 @@ void run_scenario(const RunOptions& options) {
     std::printf("no alarm\n");
   }
   std::printf("mean CoM velocity after %.1f s: (%.3f, %.3f) m/s; max CoP violation %.2e m, max leg excess %.2e m\n",
-              scenario.simulation.velocity_average_start, s.mean_velocity.x(), s.mean_velocity.y(), s.max_cop_violation,
+              scenario.simulation.velocity_average_start, s.mean_velocity_x, s.mean_velocity_y, s.max_cop_violation,
               s.max_leg_excess);
   std::string unsatisfied;
   for (std::size_t j = 0; j < s.level_unsatisfied.size(); ++j) {

@@ -31,4 +31,7 @@ void add_merge_command(CLI::App& app);
 /// `crowdwalk report DIR`: DIR/report/report.md, tables and plots of a sweep folder.
 void add_report_command(CLI::App& app);
 
+/// `crowdwalk columns [--markdown]`: every output column, from the declarations (JSON).
+void add_columns_command(CLI::App& app);
+
 }  // namespace crowdwalk::app

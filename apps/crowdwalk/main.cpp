@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   crowdwalk::app::add_sweep_command(app);
   crowdwalk::app::add_merge_command(app);
   crowdwalk::app::add_report_command(app);
+  crowdwalk::app::add_columns_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

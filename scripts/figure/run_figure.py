@@ -243,8 +243,6 @@ def draw(run, prefix, plt, patches):
     t, com = run["t"], run["com"]
     failure = time_of(s, "failure_time")
     outcome = s.get("outcome") if isinstance(s.get("outcome"), str) else ""
-    if "failure_time" not in s and outcome and outcome not in ("completed", "success"):
-        failure = time_of(s, "end_time")
     first_alarm = time_of(s, "first_alarm_time")
     if first_alarm is None and any(run["alarm"]):
         first_alarm = t[run["alarm"].index(True)]
@@ -287,7 +285,7 @@ def draw(run, prefix, plt, patches):
                 label="first alarm, t = %.2f s" % t[k])
     if failure is not None:
         k = cycle_at(t, failure)
-        person = s.get("failure_person", s.get("collided_person"))
+        person = s.get("collided_person")
         what = s.get("failure_type") or outcome or "failure"
         label = "%s, t = %.2f s" % (what, failure) + (" (person %s)" % person if person is not None else "")
         ax.plot(*com[k], marker="X", color="black", markersize=11, markeredgecolor="white", zorder=6, linestyle="none",

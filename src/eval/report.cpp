@@ -8,6 +8,7 @@
 #include <set>
 #include <type_traits>
 
+#include "crowdwalk/sim/run_metrics.hpp"
 #include "text.hpp"
 
 namespace crowdwalk::eval {
@@ -88,6 +89,53 @@ std::vector<double> sorted_unique(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   v.erase(std::unique(v.begin(), v.end()), v.end());
   return v;
+}
+
+/// Every declared numeric result field (sim/run_metrics.hpp, the timing ones aside): its median
+/// [p25, p75] per strategy over the runs where it is not empty.
+std::string run_fields_section(const std::vector<RunRow>& rows) {
+  std::vector<std::string> strategies;
+  for (const auto& r : rows) {
+    if (!contains(strategies, r.spec.strategy)) strategies.push_back(r.spec.strategy);
+  }
+  std::string md = "## Run fields per strategy\n\n";
+  md += "Every numeric per-run field of runs.csv (doc/runs-columns.md), timings aside: median [p25, p75] over the "
+        "runs where it is not empty (`–`: empty in every run).\n\n";
+  std::vector<std::string> head{"field", "unit"};
+  head.insert(head.end(), strategies.begin(), strategies.end());
+  md += table_head(head);
+  const auto& fields = sim::RunMetrics::fields();
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const sim::FieldInfo& f = fields[i];
+    const std::string type = f.type;
+    if (f.kind == sim::FieldKind::kTiming || (type != "number" && type != "integer")) continue;
+    std::vector<std::string> line{"`" + std::string(f.name) + "`", *f.unit != '\0' ? f.unit : "—"};
+    for (const auto& s : strategies) {
+      std::vector<double> values;
+      for (const auto& r : rows) {
+        if (r.spec.strategy != s) continue;
+        std::size_t k = 0;
+        r.record.visit([&](const char*, const auto& field) {
+          using T = std::decay_t<decltype(field)>;
+          if (k++ != i) return;
+          if constexpr (std::is_same_v<T, double>) {
+            values.push_back(field);
+          } else if constexpr (std::is_same_v<T, Index>) {
+            values.push_back(static_cast<double>(field));
+          } else if constexpr (std::is_same_v<T, std::optional<double>>) {
+            if (field) values.push_back(*field);
+          } else if constexpr (std::is_same_v<T, std::optional<Index>>) {
+            if (field) values.push_back(static_cast<double>(*field));
+          }
+        });
+      }
+      line.push_back(values.empty() ? "–"
+                                    : fixed(median(values), 3) + " [" + fixed(quantile(values, 0.25), 3) + ", " +
+                                          fixed(quantile(values, 0.75), 3) + "]");
+    }
+    md += row(line);
+  }
+  return md + "\n";
 }
 
 }  // namespace
@@ -227,6 +275,32 @@ std::vector<std::string> varying_settings(const std::vector<RunRow>& rows) {
   return out;
 }
 
+namespace {
+
+const char* const kCellStatsColumns =
+    "runs,failures,collisions,falls,failure_rate,failure_rate_lower,failure_rate_upper,collision_rate,"
+    "collision_rate_lower,collision_rate_upper,fall_rate,fall_rate_lower,fall_rate_upper,successes,false_alarms,"
+    "false_alarm_rate,false_alarm_rate_lower,false_alarm_rate_upper,anticipation_median,anticipation_p25,"
+    "anticipation_p75,collision_robot_velocity_median,collision_person_velocity_median,first_alarm_median,"
+    "solve_time_median_us,solve_time_p95_max_us,solve_time_max_us,iterations_median,fov_radius_min";
+
+}  // namespace
+
+std::vector<std::string> cells_columns() {
+  std::vector<std::string> names;
+  RunSpec{}.visit([&](const char* name, const auto&) {
+    if (!is_crowd_column(name)) names.emplace_back(name);
+  });
+  const std::string stats = kCellStatsColumns;
+  std::size_t start = 0;
+  while (start <= stats.size()) {
+    const std::size_t comma = std::min(stats.find(',', start), stats.size());
+    names.push_back(stats.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return names;
+}
+
 std::string cells_csv_text(const std::vector<CellStats>& cells) {
   std::vector<std::string> setting_names;
   RunSpec{}.visit([&](const char* name, const auto&) {
@@ -234,11 +308,7 @@ std::string cells_csv_text(const std::vector<CellStats>& cells) {
   });
   std::string out;
   for (const auto& n : setting_names) out += n + ",";
-  out += "runs,failures,collisions,falls,failure_rate,failure_rate_lower,failure_rate_upper,collision_rate,"
-         "collision_rate_lower,collision_rate_upper,fall_rate,fall_rate_lower,fall_rate_upper,successes,false_alarms,"
-         "false_alarm_rate,false_alarm_rate_lower,false_alarm_rate_upper,anticipation_median,anticipation_p25,"
-         "anticipation_p75,collision_robot_velocity_median,collision_person_velocity_median,first_alarm_median,"
-         "solve_time_median_us,solve_time_p95_max_us,solve_time_max_us,iterations_median,fov_radius_min\n";
+  out += std::string(kCellStatsColumns) + "\n";
   const auto num = [](double v) { return std::isnan(v) ? std::string() : text::number(v); };
   const auto rate = [&](const RateInterval& r) {
     return r.trials == 0 ? std::string(",,") : num(r.rate) + "," + num(r.lower) + "," + num(r.upper);
@@ -578,6 +648,8 @@ std::string report_markdown(const Manifest& manifest, const std::vector<RunRow>&
     md += row({strategy, text::number(H), fixed(median(med), 0), fixed(p95, 0), fixed(mx, 0), fixed(median(iters), 1)});
   }
   md += "\n";
+
+  md += run_fields_section(rows);
 
   if (!plots.empty()) {
     md += "## Plots\n\n";

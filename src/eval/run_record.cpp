@@ -9,13 +9,6 @@
 
 namespace crowdwalk::eval {
 
-std::optional<Outcome> outcome_from_string(std::string_view text) {
-  for (const Outcome o : {Outcome::kSuccess, Outcome::kCollision, Outcome::kFall}) {
-    if (text == to_string(o)) return o;
-  }
-  return std::nullopt;
-}
-
 namespace {
 
 bool is_token(std::string_view s) {
@@ -92,14 +85,6 @@ void RunRecord::validate(std::string_view context) const {
     fail("iterations_median: expected a number <= iterations_max = " + std::to_string(iterations_max) + ", got " +
          text::number(iterations_median));
   }
-}
-
-bool RunRecord::same_outcome(const RunRecord& other) const {
-  RunRecord a = *this;
-  RunRecord b = other;
-  a.solve_time_median_us = a.solve_time_p95_us = a.solve_time_max_us = a.cycle_time_median_us = 0.0;
-  b.solve_time_median_us = b.solve_time_p95_us = b.solve_time_max_us = b.cycle_time_median_us = 0.0;
-  return a == b;
 }
 
 }  // namespace crowdwalk::eval

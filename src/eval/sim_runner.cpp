@@ -53,44 +53,7 @@ sim::Scenario run_scenario(const sim::Scenario& base, const RunSpec& spec) {
   return s;
 }
 
-RunRecord record_of(const sim::RunSummary& s) {
-  RunRecord r;
-  r.outcome = s.outcome;
-  const bool failed = r.outcome != Outcome::kSuccess;
-  r.failure_type = std::string(sim::to_string(s.failure_type));
-  if (failed) {
-    r.failure_time = s.failure_time;
-    r.anticipation_time = s.anticipation_time;
-  }
-  r.first_alarm_time = s.first_alarm_time;
-  r.false_alarm = s.false_alarm;
-  r.alarm_cycles = s.alarm_cycles;
-  r.collision_robot_velocity = s.collision_robot_velocity;
-  r.collision_person_velocity = s.collision_person_velocity;
-  if (r.outcome == Outcome::kCollision) {
-    r.collided_person = s.collided_person;
-    r.collision_distance = s.collision_distance;
-  }
-  if (std::isfinite(s.min_distance)) r.min_distance = s.min_distance;
-  r.end_time = s.end_time;
-  r.final_com_x = s.final_com.x();
-  r.final_com_y = s.final_com.y();
-  r.mean_velocity_x = s.mean_velocity.x();
-  r.mean_velocity_y = s.mean_velocity.y();
-  r.max_cop_violation = s.max_cop_violation;
-  r.max_leg_excess = s.max_leg_excess;
-  r.cycles = s.cycles;
-  r.solves = s.solves;
-  r.steps = s.steps;
-  r.solver_not_solved = s.solver_not_solved;
-  r.iterations_median = s.iterations_median;
-  r.iterations_max = s.iterations_max;
-  r.solve_time_median_us = s.solve_time_median_us;
-  r.solve_time_p95_us = s.solve_time_p95_us;
-  r.solve_time_max_us = s.solve_time_max_us;
-  r.cycle_time_median_us = s.cycle_time_median_us;
-  return r;
-}
+RunRecord record_of(const sim::RunSummary& s) { return RunRecord{static_cast<const sim::RunMetrics&>(s)}; }
 
 void SimRunner::check(const RunSpec& spec) const { run_scenario(base_, spec).validate(); }
 

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 #include <system_error>
+#include <type_traits>
 
 #include "crowdwalk/core/error.hpp"
 #include "crowdwalk/walking/format.hpp"
@@ -18,31 +19,113 @@ namespace crowdwalk::sim {
 
 using walking::format_number;
 
+namespace {
+
+std::string levels_text(const CycleRecord& r) {
+  std::string levels;
+  for (const auto s : r.level_satisfied) levels.push_back(s != 0 ? 'y' : 'n');
+  return levels;
+}
+
+// The per-sample fields of trace.csv, declared once: name, type, unit, kind, meaning and how the
+// field is written. The order is the column order.
+struct TraceColumn {
+  FieldInfo info;
+  std::string (*text)(const CycleRecord&);
+};
+
+#define CROWDWALK_TRACE_NUMBER(expr) [](const CycleRecord& r) { return format_number(expr); }
+const std::vector<TraceColumn>& trace_table() {
+  using K = FieldKind;
+  static const std::vector<TraceColumn> table{
+      {{"t", "number", "s", K::kResult, false, "time of the cycle, k·T"}, CROWDWALK_TRACE_NUMBER(r.t)},
+      {{"com_x", "number", "m", K::kResult, false, "CoM position x"}, CROWDWALK_TRACE_NUMBER(r.com.x())},
+      {{"com_y", "number", "m", K::kResult, false, "CoM position y"}, CROWDWALK_TRACE_NUMBER(r.com.y())},
+      {{"com_vx", "number", "m/s", K::kResult, false, "CoM velocity x"}, CROWDWALK_TRACE_NUMBER(r.com_velocity.x())},
+      {{"com_vy", "number", "m/s", K::kResult, false, "CoM velocity y"}, CROWDWALK_TRACE_NUMBER(r.com_velocity.y())},
+      {{"com_ax", "number", "m/s²", K::kResult, false, "CoM acceleration x"},
+       CROWDWALK_TRACE_NUMBER(r.com_acceleration.x())},
+      {{"com_ay", "number", "m/s²", K::kResult, false, "CoM acceleration y"},
+       CROWDWALK_TRACE_NUMBER(r.com_acceleration.y())},
+      {{"cop_x", "number", "m", K::kResult, false, "applied CoP at t, c − (h/g)c̈ (the held point while standing), x"},
+       CROWDWALK_TRACE_NUMBER(r.cop.x())},
+      {{"cop_y", "number", "m", K::kResult, false, "applied CoP at t, y"}, CROWDWALK_TRACE_NUMBER(r.cop.y())},
+      {{"foot_x", "number", "m", K::kResult, false, "centre of the support at t (the feet's midpoint in double support), x"},
+       CROWDWALK_TRACE_NUMBER(r.foot.x())},
+      {{"foot_y", "number", "m", K::kResult, false, "centre of the support at t, y"}, CROWDWALK_TRACE_NUMBER(r.foot.y())},
+      {{"support", "text", "", K::kResult, false, "left, right or double"},
+       [](const CycleRecord& r) { return std::string(walking::to_string(r.support)); }},
+      {{"status", "text", "", K::kResult, false,
+        "the solver's status (solved, iteration_limit, numerical_failure), or none when nothing was solved"},
+       [](const CycleRecord& r) { return r.solved ? std::string(lexls::to_string(r.status)) : std::string("none"); }},
+      {{"iterations", "integer", "", K::kResult, false, "solver iterations (active-set changes), summed over the cycle's solves"},
+       [](const CycleRecord& r) { return std::to_string(r.iterations); }},
+      {{"solve_time_us", "number", "µs", K::kTiming, false, "the solver's wall time, summed over the cycle's solves"},
+       CROWDWALK_TRACE_NUMBER(r.solve_time_us)},
+      {{"levels_satisfied", "text", "", K::kResult, false,
+        "one letter per level, most important first: y satisfied, n not (e.g. yn); empty when nothing was solved"},
+       levels_text},
+      {{"mode", "text", "", K::kResult, false, "walking or standing"},
+       [](const CycleRecord& r) { return std::string(walking::to_string(r.mode)); }},
+      {{"ref_vx", "number", "m/s", K::kResult, false, "the reference velocity used, x"},
+       CROWDWALK_TRACE_NUMBER(r.reference_velocity.x())},
+      {{"ref_vy", "number", "m/s", K::kResult, false, "the reference velocity used, y"},
+       CROWDWALK_TRACE_NUMBER(r.reference_velocity.y())},
+      {{"build_time_us", "number", "µs", K::kTiming, false, "time to build the hierarchy and its warm start"},
+       CROWDWALK_TRACE_NUMBER(r.build_time_us)},
+      {{"cop_violation", "number", "m", K::kResult, false, "CoP distance outside the support polygon at t, on the plant"},
+       CROWDWALK_TRACE_NUMBER(r.cop_violation)},
+      {{"leg_excess", "number", "m", K::kResult, false, "‖c − s‖ − L clipped at 0 at t (nearer foot in double support)"},
+       CROWDWALK_TRACE_NUMBER(r.leg_excess)},
+      {{"alarm", "0/1", "", K::kResult, false, "1 when the strategy raised the alarm this cycle"},
+       [](const CycleRecord& r) { return std::string(r.alarm ? "1" : "0"); }},
+      {{"perceived", "integer", "", K::kResult, false, "number of people perceived at t"},
+       [](const CycleRecord& r) { return std::to_string(r.perceived); }},
+      {{"following_stored_plan", "0/1", "", K::kResult, false, "1 when the jerk comes from a plan made at an earlier cycle"},
+       [](const CycleRecord& r) { return std::string(r.following_stored_plan ? "1" : "0"); }},
+      {{"horizon", "integer", "", K::kResult, false, "N′: samples of the applied plan from t on (0 when standing)"},
+       [](const CycleRecord& r) { return std::to_string(r.horizon); }},
+      {{"solves", "integer", "", K::kResult, false, "hierarchies solved this cycle (up to N − N_min + 1 for deferrable-stop)"},
+       [](const CycleRecord& r) { return std::to_string(r.solves); }},
+      {{"command", "text", "", K::kResult, false, "walk, stand or resume"},
+       [](const CycleRecord& r) { return std::string(strategies::to_string(r.command)); }},
+      {{"min_distance", "number", "m", K::kResult, true, "true distance to the nearest person at t; empty without people"},
+       [](const CycleRecord& r) { return std::isfinite(r.min_distance) ? format_number(r.min_distance) : std::string(); }},
+  };
+  return table;
+}
+#undef CROWDWALK_TRACE_NUMBER
+
+}  // namespace
+
+const std::vector<FieldInfo>& trace_columns() {
+  static const std::vector<FieldInfo> columns = [] {
+    std::vector<FieldInfo> c;
+    for (const TraceColumn& t : trace_table()) c.push_back(t.info);
+    return c;
+  }();
+  return columns;
+}
+
 const std::string& trace_header() {
-  static const std::string header =
-      "t,com_x,com_y,com_vx,com_vy,com_ax,com_ay,cop_x,cop_y,foot_x,foot_y,support,status,iterations,"
-      "solve_time_us,levels_satisfied,mode,ref_vx,ref_vy,build_time_us,cop_violation,leg_excess,"
-      "alarm,perceived,following_stored_plan,horizon,solves,command,min_distance";
+  static const std::string header = [] {
+    std::string h;
+    for (const TraceColumn& c : trace_table()) h += (h.empty() ? "" : ",") + std::string(c.info.name);
+    return h;
+  }();
   return header;
 }
 
 void write_trace_csv(std::ostream& out, const std::vector<CycleRecord>& records) {
   out << trace_header() << '\n';
   for (const CycleRecord& r : records) {
-    std::string levels;
-    for (const auto s : r.level_satisfied) levels.push_back(s != 0 ? 'y' : 'n');
-    out << format_number(r.t) << ',' << format_number(r.com.x()) << ',' << format_number(r.com.y()) << ','
-        << format_number(r.com_velocity.x()) << ',' << format_number(r.com_velocity.y()) << ','
-        << format_number(r.com_acceleration.x()) << ',' << format_number(r.com_acceleration.y()) << ','
-        << format_number(r.cop.x()) << ',' << format_number(r.cop.y()) << ',' << format_number(r.foot.x()) << ','
-        << format_number(r.foot.y()) << ',' << walking::to_string(r.support) << ','
-        << (r.solved ? lexls::to_string(r.status) : std::string_view("none")) << ',' << r.iterations << ','
-        << format_number(r.solve_time_us) << ',' << levels << ',' << walking::to_string(r.mode) << ','
-        << format_number(r.reference_velocity.x()) << ',' << format_number(r.reference_velocity.y()) << ','
-        << format_number(r.build_time_us) << ',' << format_number(r.cop_violation) << ',' << format_number(r.leg_excess)
-        << ',' << (r.alarm ? 1 : 0) << ',' << r.perceived << ',' << (r.following_stored_plan ? 1 : 0) << ','
-        << r.horizon << ',' << r.solves << ',' << strategies::to_string(r.command) << ','
-        << (std::isfinite(r.min_distance) ? format_number(r.min_distance) : std::string()) << '\n';
+    bool first = true;
+    for (const TraceColumn& c : trace_table()) {
+      if (!first) out << ',';
+      first = false;
+      out << c.text(r);
+    }
+    out << '\n';
   }
 }
 
@@ -97,52 +180,41 @@ void write_footsteps_csv(std::ostream& out, const std::vector<FootstepSample>& f
 }
 
 namespace {
+
 template <class T>
-nlohmann::ordered_json optional_json(const std::optional<T>& v) {
-  if (v) return *v;
-  return nullptr;
+nlohmann::ordered_json field_json(const T& v) {
+  if constexpr (std::is_same_v<T, Outcome>) {
+    return std::string(to_string(v));
+  } else if constexpr (requires { v.has_value(); }) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+  } else {
+    return v;
+  }
 }
+
+nlohmann::ordered_json results_json(const RunMetrics& m) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  m.visit([&](const char* name, const auto& field) { j[name] = field_json(field); });
+  return j;
+}
+
 }  // namespace
 
 std::string summary_json(const Scenario& scenario, const RunSummary& s) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   j["scenario"] = scenario.source;
-  j["outcome"] = std::string(to_string(s.outcome));
-  j["failure_type"] = std::string(to_string(s.failure_type));
-  j["failure_time"] = optional_json(s.failure_time);
-  j["first_alarm_time"] = optional_json(s.first_alarm_time);
-  j["anticipation_time"] = is_failure(s.outcome) ? nlohmann::ordered_json(s.anticipation_time) : nlohmann::ordered_json();
-  j["false_alarm"] = s.false_alarm;
-  j["alarm_cycles"] = s.alarm_cycles;
-  j["collided_person"] = optional_json(s.collided_person);
-  j["failure_person"] = optional_json(s.collided_person);  // the viewer's name (doc/viewer.md)
-  j["collision_robot_velocity"] = optional_json(s.collision_robot_velocity);
-  j["collision_person_velocity"] = optional_json(s.collision_person_velocity);
-  j["collision_distance"] = optional_json(s.collision_distance);
-  j["min_distance"] = std::isfinite(s.min_distance) ? nlohmann::ordered_json(s.min_distance) : nlohmann::ordered_json();
+  // The declared result fields (sim/run_metrics.hpp), flat, under the names of the runs.csv columns.
+  const nlohmann::ordered_json results = results_json(s);
+  for (const auto& [key, value] : results.items()) j[key] = value;
+  j["level_unsatisfied"] = s.level_unsatisfied;
+  j["level_names"] = s.level_names;
   j["seed"] = s.seed;
   j["strategy"] = s.strategy.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(s.strategy);
   j["crowd"] = {{"source", std::string(to_string(scenario.crowd.source))},
                 {"file", scenario.crowd.source == CrowdKind::kFile ? nlohmann::ordered_json(scenario.crowd_path().string())
                                                                    : nlohmann::ordered_json()},
-                {"seed", optional_json(s.crowd_seed)},
+                {"seed", s.crowd_seed ? nlohmann::ordered_json(*s.crowd_seed) : nlohmann::ordered_json()},
                 {"size", s.crowd_size}};
-  j["level_names"] = s.level_names;
-  j["final_com"] = {s.final_com.x(), s.final_com.y()};
-  j["end_time"] = s.end_time;
-  j["cycles"] = s.cycles;
-  j["solves"] = s.solves;
-  j["steps"] = s.steps;
-  j["solver_not_solved"] = s.solver_not_solved;
-  j["level_unsatisfied"] = s.level_unsatisfied;
-  j["mean_velocity"] = {
-      {"since", scenario.simulation.velocity_average_start}, {"x", s.mean_velocity.x()}, {"y", s.mean_velocity.y()}};
-  j["max_cop_violation"] = s.max_cop_violation;
-  j["max_leg_excess"] = s.max_leg_excess;
-  j["feasibility_tolerance"] = scenario.simulation.feasibility_tolerance;
-  j["solve_time_us"] = {{"median", s.solve_time_median_us}, {"p95", s.solve_time_p95_us}, {"max", s.solve_time_max_us}};
-  j["cycle_time_us"] = {{"median", s.cycle_time_median_us}};
-  j["iterations"] = {{"median", s.iterations_median}, {"max", s.iterations_max}};
   j["settings"] = detail::to_json(scenario);
   return j.dump(2) + "\n";
 }

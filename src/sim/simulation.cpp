@@ -212,6 +212,7 @@ RunResult Simulation::run(const CycleObserver& observer) {
   FailureType failure = FailureType::kNone;
   double end_time = static_cast<double>(cycles) * T;
   RunSummary extra;
+  double min_distance = kInfinity;  // over the run
 
   // The failure checks at time t on what actually happened (formulation §6): collision first
   // (true distance < d0 − tolerance), then the plant (CoP, leg length beyond the tolerance).
@@ -226,7 +227,7 @@ RunResult Simulation::run(const CycleObserver& observer) {
         nearest = p;
       }
     }
-    extra.min_distance = std::min(extra.min_distance, r.min_distance);
+    min_distance = std::min(min_distance, r.min_distance);
     const walking::PlantCheck check = plant_.check();
     r.cop_violation = check.cop_violation;
     r.leg_excess = check.leg_excess;
@@ -364,13 +365,14 @@ RunResult Simulation::run(const CycleObserver& observer) {
     s.max_cop_violation = std::max(s.max_cop_violation, end_check.cop_violation);
     s.max_leg_excess = std::max(s.max_leg_excess, end_check.leg_excess);
   }
-  s.failure_type = failure;
+  s.failure_type = std::string(to_string(failure));
   s.collided_person = extra.collided_person;
   s.collision_robot_velocity = extra.collision_robot_velocity;
   s.collision_person_velocity = extra.collision_person_velocity;
   s.collision_distance = extra.collision_distance;
-  s.min_distance = extra.min_distance;
-  s.final_com = plant_.state().com_position();
+  if (std::isfinite(min_distance)) s.min_distance = min_distance;
+  s.final_com_x = plant_.state().com_position().x();
+  s.final_com_y = plant_.state().com_position().y();
   if (is_failure(outcome)) {
     s.failure_time = end_time;
     // The alarms standing before the failure: the records before the failure's own row (which
@@ -401,12 +403,13 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
   s.cycles = static_cast<Index>(records.size());
   s.steps = steps;
   std::vector<double> solve_times, cycle_times, iterations;
+  Vector2 mean_velocity = Vector2::Zero();
   Index averaged = 0;
   for (const CycleRecord& r : records) {
     s.max_cop_violation = std::max(s.max_cop_violation, r.cop_violation);
     s.max_leg_excess = std::max(s.max_leg_excess, r.leg_excess);
     if (r.t >= scenario.simulation.velocity_average_start - 1e-9) {
-      s.mean_velocity += r.com_velocity;
+      mean_velocity += r.com_velocity;
       ++averaged;
     }
     if (!r.solved) continue;
@@ -421,7 +424,9 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
     iterations.push_back(static_cast<double>(r.iterations));
     s.iterations_max = std::max(s.iterations_max, r.iterations);
   }
-  if (averaged > 0) s.mean_velocity /= static_cast<double>(averaged);
+  if (averaged > 0) mean_velocity /= static_cast<double>(averaged);
+  s.mean_velocity_x = mean_velocity.x();
+  s.mean_velocity_y = mean_velocity.y();
   s.solve_time_median_us = percentile(solve_times, 0.5);
   s.solve_time_p95_us = percentile(solve_times, 0.95);
   s.solve_time_max_us = solve_times.empty() ? 0.0 : *std::max_element(solve_times.begin(), solve_times.end());

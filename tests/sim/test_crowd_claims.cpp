@@ -76,7 +76,7 @@ TEST(CrowdClaims, Hierarchy2FallsOnlyWhenThePresentSampleIsInfeasible) {
                                                << " after a cycle with F_1 satisfied";
       // Not a fall of a few tenths of a millimetre: the predicted violation was there before.
       ASSERT_TRUE(run.summary.first_alarm_time.has_value());
-      EXPECT_GE(run.summary.anticipation_time, 0.1);
+      EXPECT_GE(run.summary.anticipation_time.value_or(0.0), 0.1);
     }
 
     s.strategy.present_feasibility_first = false;
@@ -94,7 +94,7 @@ TEST(CrowdClaims, Hierarchy2FallsOnlyWhenThePresentSampleIsInfeasible) {
                 c, std::string(to_string(literal.summary.outcome)).c_str(), literal.summary.end_time,
                 literal.summary.max_cop_violation, literal.summary.max_leg_excess,
                 std::string(to_string(run.summary.outcome)).c_str(), run.summary.end_time,
-                run.summary.max_cop_violation, run.summary.max_leg_excess, run.summary.anticipation_time);
+                run.summary.max_cop_violation, run.summary.max_leg_excess, run.summary.anticipation_time.value_or(0.0));
   }
   std::printf("[ measured ] Hierarchy 2, errors 0.15 m / 0.05 m/s, 6 crowds x 10 s: %d falls with F_1 first, %d with "
               "the literal layout; %d cycles with F_2..N infeasible and the plant exact (F_1 first); %d literal "
@@ -166,8 +166,8 @@ std::vector<StopRun> run_emergency_stop(const std::vector<crowd::Crowd>& crowds,
     out.false_alarm = m.false_alarm;
     out.end_time = m.end_time;
     out.first_alarm = m.first_alarm_time.value_or(0.0);
-    out.anticipation = m.anticipation_time;
-    out.min_distance = m.min_distance;
+    out.anticipation = m.anticipation_time.value_or(0.0);
+    out.min_distance = m.min_distance.value_or(kInfinity);
     for (const CycleRecord& r : run.records) {
       out.max_perceived = std::max(out.max_perceived, r.perceived);
       if (r.mode != walking::PlantMode::kStanding) continue;

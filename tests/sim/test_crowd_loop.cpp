@@ -53,7 +53,7 @@ TEST(CrowdLoop, APersonWalkingAtTheRobotRaisesTheAlarmBeforeAnyCollision) {
     for (std::size_t k = 0; k <= alarm; ++k) EXPECT_GE(run.records[k].min_distance, 0.5 - 1e-3) << "t = " << run.records[k].t;
     if (run.summary.outcome == Outcome::kCollision) {
       EXPECT_GT(*run.summary.failure_time, *run.summary.first_alarm_time);
-      EXPECT_GT(run.summary.anticipation_time, 0.0);
+      EXPECT_GT(run.summary.anticipation_time.value_or(0.0), 0.0);
       EXPECT_LT(run.records.back().min_distance, 0.5 - 1e-3);
       EXPECT_EQ(run.summary.collided_person, 0);
     }
@@ -160,7 +160,7 @@ TEST(CrowdLoop, EmergencyStopCollidesOnlyOnceStopped) {
     EXPECT_TRUE(at.mode == walking::PlantMode::kStanding || before.command == strategies::Command::kStand)
         << "seed " << seed << ": collision at t = " << at.t << " while walking";
     ASSERT_TRUE(run.summary.first_alarm_time.has_value()) << "seed " << seed;
-    EXPECT_GE(run.summary.anticipation_time, static_cast<double>(N - 1) * 0.1 - 1e-9) << "seed " << seed;
+    EXPECT_GE(run.summary.anticipation_time.value_or(0.0), static_cast<double>(N - 1) * 0.1 - 1e-9) << "seed " << seed;
     velocities.push_back(*run.summary.collision_robot_velocity);
   }
   std::sort(velocities.begin(), velocities.end());
@@ -184,9 +184,9 @@ TEST(CrowdLoop, RelaxedCollisionsFallsOnlyAfterGivingUpALevel) {
     const RunResult run = Simulation(s).run();
     if (run.summary.outcome != Outcome::kFall) continue;
     ++falls;
-    EXPECT_TRUE(run.summary.failure_type == FailureType::kInfeasibleCop ||
-                run.summary.failure_type == FailureType::kInfeasibleLeg ||
-                run.summary.failure_type == FailureType::kInfeasibleCopAndLeg);
+    EXPECT_TRUE(run.summary.failure_type == to_string(FailureType::kInfeasibleCop) ||
+                run.summary.failure_type == to_string(FailureType::kInfeasibleLeg) ||
+                run.summary.failure_type == to_string(FailureType::kInfeasibleCopAndLeg));
     bool gave_up = false;
     for (std::size_t k = 0; k + 1 < run.records.size(); ++k) {
       const auto& levels = run.records[k].level_satisfied;
@@ -196,8 +196,8 @@ TEST(CrowdLoop, RelaxedCollisionsFallsOnlyAfterGivingUpALevel) {
                          << " with every constraint level satisfied";
     EXPECT_TRUE(run.summary.first_alarm_time.has_value());
     std::printf("[ measured ] relaxed-collisions seed %d: %s at t = %.1f s, first alarm %.1f s, anticipation %.1f s\n",
-                seed, std::string(to_string(run.summary.failure_type)).c_str(), *run.summary.failure_time,
-                *run.summary.first_alarm_time, run.summary.anticipation_time);
+                seed, run.summary.failure_type.c_str(), *run.summary.failure_time,
+                *run.summary.first_alarm_time, *run.summary.anticipation_time);
   }
   std::printf("[ measured ] relaxed-collisions: %d falls in 6 crowds\n", falls);
 }

@@ -107,8 +107,8 @@ TEST(Simulation, WalksForwardAtTheReference) {
   const RunResult run = sim.run();
   ASSERT_EQ(run.records.size(), 200u);
   expect_feasible_walk(run, s);
-  EXPECT_NEAR(run.summary.mean_velocity.x(), 0.5, 0.025);  // within 5 % after 3 s
-  EXPECT_NEAR(run.summary.mean_velocity.y(), 0.0, 0.01);
+  EXPECT_NEAR(run.summary.mean_velocity_x, 0.5, 0.025);  // within 5 % after 3 s
+  EXPECT_NEAR(run.summary.mean_velocity_y, 0.0, 0.01);
   const auto steps = landings(run.records);
   EXPECT_EQ(steps.front().side, Support::kRight);  // after the initial double support
   EXPECT_NEAR(steps.front().t, 0.8, 1e-9);
@@ -126,8 +126,8 @@ TEST(Simulation, WalksBackwards) {
   Simulation sim(s);
   const RunResult run = sim.run();
   expect_feasible_walk(run, s);
-  EXPECT_NEAR(run.summary.mean_velocity.x(), -0.3, 0.015);
-  EXPECT_NEAR(run.summary.mean_velocity.y(), 0.0, 0.01);
+  EXPECT_NEAR(run.summary.mean_velocity_x, -0.3, 0.015);
+  EXPECT_NEAR(run.summary.mean_velocity_y, 0.0, 0.01);
 }
 
 TEST(Simulation, WalksSidewaysAsFastAsTheFeetAllow) {
@@ -138,9 +138,9 @@ TEST(Simulation, WalksSidewaysAsFastAsTheFeetAllow) {
   const RunResult run = sim.run();
   expect_feasible_walk(run, s);
   const double limit = (s.robot.max_feet_separation - s.robot.feet_separation) / (2.0 * s.robot.step_duration);
-  EXPECT_LE(run.summary.mean_velocity.y(), limit + 0.01);
-  EXPECT_GE(run.summary.mean_velocity.y(), 0.9 * limit);
-  EXPECT_NEAR(run.summary.mean_velocity.x(), 0.0, 0.01);
+  EXPECT_LE(run.summary.mean_velocity_y, limit + 0.01);
+  EXPECT_GE(run.summary.mean_velocity_y, 0.9 * limit);
+  EXPECT_NEAR(run.summary.mean_velocity_x, 0.0, 0.01);
   const auto steps = landings(run.records);
   const Landing& a = steps[steps.size() - 2];
   const Landing& b = steps.back();
@@ -268,7 +268,13 @@ TEST(RunOutput, WritesTraceAndSummaryAtomically) {
   const auto j = nlohmann::json::parse(summary);
   EXPECT_EQ(j["outcome"], "success");
   EXPECT_EQ(j["cycles"], 10);
-  EXPECT_TRUE(j["solve_time_us"].contains("p95"));
+  // Every declared result field (sim/run_metrics.hpp) under its name, in declaration order, after "scenario".
+  std::vector<std::string> keys;
+  const auto ordered = nlohmann::ordered_json::parse(std::ifstream(dir / "summary.json"));
+  for (const auto& [key, value] : ordered.items()) keys.push_back(key);
+  ASSERT_GE(keys.size(), RunMetrics::fields().size() + 1);
+  for (std::size_t i = 0; i < RunMetrics::fields().size(); ++i) EXPECT_EQ(keys[i + 1], RunMetrics::fields()[i].name);
+  EXPECT_TRUE(j["collided_person"].is_null());
   EXPECT_EQ(j["settings"]["robot"]["com_height"], 0.8);
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();

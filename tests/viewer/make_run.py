@@ -135,10 +135,10 @@ def main():
     end = round((cycles - 1) * T, 9) if failed else a.duration
     summary = {
         "scenario": "synthetic (tests/viewer/make_run.py, seed %d)" % a.seed,
-        "outcome": "collision" if failed else "completed",
+        "outcome": "collision" if failed else "success",
         "end_time": end,
         "failure_time": end if failed else None,
-        "failure_person": failure_person,
+        "collided_person": failure_person,
         "first_alarm_time": first_alarm if not a.alone else None,
         "anticipation_time": (end - first_alarm) if failed and first_alarm is not None else None,
         "cycles": cycles,

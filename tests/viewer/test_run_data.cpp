@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crowdwalk/core/error.hpp"
+#include "crowdwalk/sim/run_metrics.hpp"
 #include "viewer/run_data.hpp"
 #include "viewer/viewer_page.hpp"
 
@@ -51,7 +52,7 @@ class RunDir : public ::testing::Test {
     for (int k = 0; k < cycles; ++k) trace += trace_line(k) + "\n";
     write("trace.csv", trace);
     write("summary.json",
-          R"({"scenario": "planted.yaml", "outcome": "completed", "end_time": 2.0,
+          R"({"scenario": "planted.yaml", "outcome": "success", "end_time": 2.0,
               "settings": {"robot": {"foot_length": 0.24, "foot_width": 0.14, "feet_separation": 0.2,
                                      "sampling_period": 0.1},
                            "controller": {"horizon": 1.8}}})");
@@ -96,8 +97,12 @@ TEST_F(RunDir, RobotAloneReadsWithNotesForTheAbsentFiles) {
   EXPECT_FALSE(d.has_people);
   EXPECT_FALSE(d.has_plan);
   EXPECT_FALSE(d.has_footsteps);
-  EXPECT_EQ(d.summary.outcome, "completed");
-  EXPECT_FALSE(d.summary.failure_time.has_value());
+  EXPECT_EQ(d.summary.text("outcome"), "success");
+  EXPECT_FALSE(d.summary.number("failure_time").has_value());
+  EXPECT_DOUBLE_EQ(*d.summary.number("end_time"), 2.0);
+  // Every declared result field is read, in declaration order (absent ones empty).
+  ASSERT_EQ(d.summary.results.size(), crowdwalk::sim::RunMetrics::fields().size());
+  EXPECT_EQ(d.summary.results[0].name, "outcome");
   EXPECT_DOUBLE_EQ(d.settings.horizon, 1.8);
   // Absent files are noted, and crowd settings are not (no people: nothing to miss).
   ASSERT_EQ(d.notes.size(), 3U);
@@ -106,17 +111,16 @@ TEST_F(RunDir, RobotAloneReadsWithNotesForTheAbsentFiles) {
 
 TEST_F(RunDir, MissingRobotSettingsAreNotedDefaults) {
   write_alone();
-  write("summary.json", R"({"outcome": "infeasible_cop", "end_time": 1.5})");
+  write("summary.json", R"({"outcome": "fall", "failure_time": 1.5, "end_time": 1.5})");
   const RunData d = read_run_dir(dir_);
   EXPECT_DOUBLE_EQ(d.settings.foot_length, 0.24);
   EXPECT_EQ(d.notes.back(), "summary.json has no settings.controller.horizon: 1.8 assumed");
-  // A failure outcome without failure_time: the run ended at the failure.
-  ASSERT_TRUE(d.summary.failure_time.has_value());
-  EXPECT_DOUBLE_EQ(*d.summary.failure_time, 1.5);
-  // failure_time null is no failure, whatever the outcome's name.
+  ASSERT_TRUE(d.summary.number("failure_time").has_value());
+  EXPECT_DOUBLE_EQ(*d.summary.number("failure_time"), 1.5);
+  // failure_time null is no failure.
   write("summary.json", R"({"outcome": "success", "failure_time": null, "end_time": 20, "strategy": "emergency-stop"})");
   const RunData e = read_run_dir(dir_);
-  EXPECT_FALSE(e.summary.failure_time.has_value());
+  EXPECT_FALSE(e.summary.number("failure_time").has_value());
   EXPECT_EQ(e.settings.strategy, "emergency-stop");
 }
 
@@ -131,7 +135,7 @@ TEST_F(RunDir, CrowdFilesRead) {
   write("footsteps.csv", "cycle,kind,side,x,y,t\n0,landed,left,0,0.1,0\n0,landed,right,0,-0.1,0\n"
                          "1,planned,right,0.2,-0.1,0.8\n");
   write("summary.json",
-        R"({"outcome": "collision", "failure_time": 0.2, "failure_person": 4, "first_alarm_time": 0.1,
+        R"({"outcome": "collision", "failure_time": 0.2, "collided_person": 4, "first_alarm_time": 0.1,
             "level_names": ["F", "C1", "O"],
             "settings": {"perception": {"fov_radius": null, "position_error_bound": 0.15},
                          "strategy": {"name": "relaxed-collisions", "min_separation": 0.5}}})");
@@ -151,7 +155,7 @@ TEST_F(RunDir, CrowdFilesRead) {
   EXPECT_EQ(d.footsteps[2].side, 'r');
   EXPECT_DOUBLE_EQ(*d.footsteps[2].t, 0.8);
   EXPECT_TRUE(std::isinf(d.settings.fov_radius));  // null stands for +inf
-  EXPECT_EQ(*d.summary.failure_person, 4);
+  EXPECT_EQ(*d.summary.number("collided_person"), 4.0);
   EXPECT_EQ(d.settings.strategy, "relaxed-collisions");
   EXPECT_EQ(d.summary.level_names.size(), 3U);
   // Missing perception settings are noted now that there are people.
@@ -248,6 +252,16 @@ TEST_F(RunDir, CompactJsonRoundsToMillimetres) {
   EXPECT_EQ(j["meta"]["foot"], nlohmann::json::array({240, 140}));
   EXPECT_EQ(j["meta"]["H"], 1800);
   EXPECT_EQ(j["meta"]["R"], 4000);
+  // Every declared result field in meta.run, times in ms, absent ones null; their declarations in meta.fields.
+  EXPECT_EQ(j["meta"]["run"]["outcome"], "success");
+  EXPECT_EQ(j["meta"]["run"]["end_time"], 2000);
+  EXPECT_TRUE(j["meta"]["run"]["failure_time"].is_null());
+  ASSERT_EQ(j["meta"]["fields"].size(), crowdwalk::sim::RunMetrics::fields().size());
+  for (std::size_t i = 0; i < j["meta"]["fields"].size(); ++i) {
+    const std::string name = crowdwalk::sim::RunMetrics::fields()[i].name;
+    EXPECT_EQ(j["meta"]["fields"][i]["name"], name);
+    EXPECT_TRUE(j["meta"]["run"].contains(name)) << name;
+  }
 }
 
 // A 20 s run (200 cycles) with 16 people, every one perceived with a plan of 19 samples and two

@@ -13,7 +13,7 @@ add_custom_command(
 
 add_library(crowdwalk_viewer STATIC run_data.cpp viewer_page.cpp ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
 target_include_directories(crowdwalk_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(crowdwalk_viewer PUBLIC crowdwalk::core PRIVATE nlohmann_json::nlohmann_json crowdwalk_warnings)
+target_link_libraries(crowdwalk_viewer PUBLIC crowdwalk::core crowdwalk::sim PRIVATE nlohmann_json::nlohmann_json crowdwalk_warnings)
 # The still figure's script: in the source tree, or installed beside the program (share/crowdwalk).
 target_compile_definitions(crowdwalk_viewer PRIVATE
   CROWDWALK_FIGURE_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/figure/run_figure.py"

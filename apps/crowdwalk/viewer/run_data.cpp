@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "crowdwalk/core/error.hpp"
+#include "crowdwalk/sim/run_metrics.hpp"
 
 namespace crowdwalk::viewer {
 namespace {
@@ -426,16 +427,22 @@ void read_summary(const std::string& label, const Json& root, RunData& data) {
   const SummaryReader s(label, root);
   ViewSummary& v = data.summary;
   v.scenario = s.string("scenario");
-  v.outcome = s.string("outcome");
-  v.failure_type = s.string("failure_type");
-  v.end_time = s.number("end_time");
-  v.failure_time = s.number("failure_time");
-  v.first_alarm_time = s.number("first_alarm_time");
-  v.anticipation_time = s.number("anticipation_time");
-  for (const char* key : {"failure_person", "collided_person"}) {
-    if (const Json* p = s.find(key); p != nullptr && !p->is_null() && !v.failure_person) {
-      if (!p->is_number_integer() || p->get<long long>() < 0) throw s.error(key, "an integer >= 0", *p);
-      v.failure_person = static_cast<Index>(p->get<long long>());
+  // The declared result fields, each under its own name (sim/run_metrics.hpp); absent or null: empty.
+  for (const sim::FieldInfo& f : sim::RunMetrics::fields()) {
+    ViewField& out = v.results.emplace_back(ViewField{f.name, f.type, f.unit, std::nullopt, std::nullopt});
+    const std::string type = f.type;
+    if (type == "outcome" || type == "text") {
+      if (const Json* j = s.find(f.name); j != nullptr && !j->is_null()) out.text = s.string(f.name);
+    } else if (type == "0/1") {
+      if (const Json* j = s.find(f.name); j != nullptr && !j->is_null()) {
+        if (!j->is_boolean()) throw s.error(f.name, "true or false", *j);
+        out.number = j->get<bool>() ? 1.0 : 0.0;
+      }
+    } else {
+      out.number = s.number(f.name);
+      if (out.number && type == "integer" && (*out.number < 0.0 || *out.number != std::floor(*out.number))) {
+        throw s.error(f.name, "an integer >= 0", *s.find(f.name));
+      }
     }
   }
   if (const Json* names = s.find("level_names"); names != nullptr && !names->is_null()) {
@@ -444,11 +451,6 @@ void read_summary(const std::string& label, const Json& root, RunData& data) {
       if (!n.is_string()) throw s.error("level_names", "a list of strings", *names);
       v.level_names.push_back(n.get<std::string>());
     }
-  }
-  // No failure_time key and a failure outcome (older summaries): the run ended at the failure.
-  if (s.find("failure_time") == nullptr && !v.outcome.empty() && v.outcome != "completed" && v.outcome != "success" &&
-      v.end_time) {
-    v.failure_time = v.end_time;
   }
 
   ViewSettings& g = data.settings;
@@ -497,9 +499,21 @@ Json points_mm(const auto& rows, auto get) {
   return a;
 }
 
-Json optional_number_json(const std::optional<double>& v) { return v ? Json(milli(*v)) : Json(nullptr); }
-
 }  // namespace
+
+std::optional<double> ViewSummary::number(std::string_view name) const {
+  for (const ViewField& f : results) {
+    if (f.name == name) return f.number;
+  }
+  return std::nullopt;
+}
+
+std::string ViewSummary::text(std::string_view name) const {
+  for (const ViewField& f : results) {
+    if (f.name == name) return f.text.value_or("");
+  }
+  return "";
+}
 
 RunData read_run_dir(const fs::path& dir) {
   RunData data;
@@ -548,13 +562,26 @@ std::string run_data_json(const RunData& data) {
   meta["dir"] = data.dir;
   meta["scenario"] = s.scenario;
   meta["strategy"] = g.strategy;
-  meta["outcome"] = s.outcome;
-  meta["failure_type"] = s.failure_type;
-  meta["end_time"] = optional_number_json(s.end_time);
-  meta["failure_time"] = optional_number_json(s.failure_time);
-  meta["first_alarm_time"] = optional_number_json(s.first_alarm_time);
-  meta["anticipation_time"] = optional_number_json(s.anticipation_time);
-  meta["failure_person"] = s.failure_person ? Json(*s.failure_person) : Json(nullptr);
+  // Every declared result field under its name: times [s], lengths [m] and velocities [m/s] in
+  // thousandths (ms, mm, mm/s), other numbers as they are; and the declarations themselves.
+  Json run = Json::object(), fields = Json::array();
+  for (const ViewField& f : s.results) {
+    const bool milli_unit = f.unit == "s" || f.unit == "m" || f.unit == "m/s";
+    if (f.text) {
+      run[f.name] = *f.text;
+    } else if (!f.number) {
+      run[f.name] = nullptr;
+    } else if (milli_unit) {
+      run[f.name] = milli(*f.number);
+    } else if (f.type == "number") {
+      run[f.name] = *f.number;
+    } else {
+      run[f.name] = std::llround(*f.number);
+    }
+    fields.push_back({{"name", f.name}, {"unit", f.unit}, {"milli", milli_unit}});
+  }
+  meta["run"] = run;
+  meta["fields"] = fields;
   meta["level_names"] = s.level_names;
   meta["foot"] = {milli(g.foot_length), milli(g.foot_width)};
   meta["D"] = milli(g.feet_separation);

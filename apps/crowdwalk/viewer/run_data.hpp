@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "crowdwalk/core/types.hpp"
@@ -75,14 +76,22 @@ struct ViewSettings {
   std::string strategy;            ///< "" when absent
 };
 
+/// One declared per-run result field (sim::RunMetrics::fields()) as summary.json gives it.
+struct ViewField {
+  std::string name, type, unit;   ///< from the declaration
+  std::optional<double> number;   ///< numbers, integers and 0/1 (false/true); empty when null or absent
+  std::optional<std::string> text;  ///< outcome and text fields; empty when null or absent
+};
+
 /// What summary.json says about the run besides the settings.
 struct ViewSummary {
   std::string scenario;
-  std::string outcome;       ///< "" when absent; "completed" or "success" when nothing failed
-  std::string failure_type;  ///< e.g. "collision" ("" when absent or no failure)
-  std::optional<double> end_time, failure_time, first_alarm_time, anticipation_time;
-  std::optional<Index> failure_person;  ///< id of the person in a collision
+  std::vector<ViewField> results;  ///< every declared result field, in declaration order
   std::vector<std::string> level_names;
+
+  /// The field's number / text; empty when null, absent or not declared.
+  [[nodiscard]] std::optional<double> number(std::string_view name) const;
+  [[nodiscard]] std::string text(std::string_view name) const;
 };
 
 /// Everything the page shows, read and checked.

@@ -64,9 +64,10 @@
     prepareFeet(d, raw.steps);
     preparePeople(d, raw.people);
     preparePlan(d, raw.plan);
-    d.failureCycle = m.failure_time === null ? -1 : lastAtOrBefore(d.t, mm(m.failure_time));
+    const run = m.run;
+    d.failureCycle = run.failure_time == null ? -1 : lastAtOrBefore(d.t, mm(run.failure_time));
     d.alarmCycle = -1;
-    if (m.first_alarm_time !== null) d.alarmCycle = lastAtOrBefore(d.t, mm(m.first_alarm_time));
+    if (run.first_alarm_time != null) d.alarmCycle = lastAtOrBefore(d.t, mm(run.first_alarm_time));
     else if (d.alarm) d.alarmCycle = d.alarm.indexOf("1");
     return d;
   }
@@ -356,7 +357,7 @@
     }
     // People: true position with the d0 circle; perceived ones with their predicted, inflated discs.
     if (d.people) {
-      const failed = d.failureCycle >= 0 && k >= d.failureCycle ? d.meta.failure_person : null;
+      const failed = d.failureCycle >= 0 && k >= d.failureCycle ? d.meta.run.collided_person : null;
       for (const p of d.people.byCycle[k]) {
         const hit = failed !== null && p.id === failed;
         const col = hit ? COLOR.collided : p.seen ? COLOR.person : COLOR.personOff;
@@ -471,23 +472,23 @@
     }
   }
   function header(d) {
-    const m = d.meta;
+    const m = d.meta, run = m.run;
     document.getElementById("title").textContent = "crowdwalk run: " + (m.scenario || m.dir) + (m.strategy ? " — " + m.strategy : "");
     const out = document.getElementById("outcome");
-    const failed = m.failure_time !== null;
-    out.textContent = (m.outcome || "outcome unknown") + (m.failure_type && m.failure_type !== m.outcome ? " (" + m.failure_type + ")" : "") +
-      (failed ? " at t = " + fmt(mm(m.failure_time), 2, "s") : m.end_time !== null ? " (" + fmt(mm(m.end_time), 1, "s") + ")" : "");
-    out.className = failed ? "failure" : m.outcome === "completed" || m.outcome === "success" ? "completed" : "";
+    const failed = run.failure_time != null;
+    out.textContent = (run.outcome || "outcome unknown") + (run.failure_type && run.failure_type !== run.outcome ? " (" + run.failure_type + ")" : "") +
+      (failed ? " at t = " + fmt(mm(run.failure_time), 2, "s") : run.end_time != null ? " (" + fmt(mm(run.end_time), 1, "s") + ")" : "");
+    out.className = failed ? "failure" : run.outcome === "success" ? "completed" : "";
   }
   function runTable(d) {
-    const m = d.meta;
-    const ms = (v) => (v === null ? "—" : fmt(mm(v), 2, "s"));
+    const m = d.meta, run = m.run;
+    const ms = (v) => (v == null ? "—" : fmt(mm(v), 2, "s"));
     setRows(document.getElementById("run"), [
-      ["outcome", (m.outcome || "—") + (m.failure_type ? " (" + m.failure_type + ")" : "")],
-      ["end time", ms(m.end_time)],
-      ["first alarm", ms(m.first_alarm_time !== null ? m.first_alarm_time : d.alarmCycle >= 0 ? Math.round(d.t[d.alarmCycle] * 1000) : null)],
-      ["failure", ms(m.failure_time) + (m.failure_person !== null ? " (person " + m.failure_person + ")" : "")],
-      ["anticipation", ms(m.anticipation_time)],
+      ["outcome", (run.outcome || "—") + (run.failure_type ? " (" + run.failure_type + ")" : "")],
+      ["end time", ms(run.end_time)],
+      ["first alarm", ms(run.first_alarm_time != null ? run.first_alarm_time : d.alarmCycle >= 0 ? Math.round(d.t[d.alarmCycle] * 1000) : null)],
+      ["failure", ms(run.failure_time) + (run.collided_person != null ? " (person " + run.collided_person + ")" : "")],
+      ["anticipation", ms(run.anticipation_time)],
       ["cycles", String(d.n)],
       ["horizon H, T", fmt(d.H, 2, "s") + ", " + fmt(d.T, 2, "s") + " (N = " + d.N + ")"],
       ["people", d.people ? String(d.people.count) : "none"],
@@ -496,6 +497,12 @@
       ["‖m̃‖, ‖ṁ̃‖", d.people ? fmt(d.posErr, 2, "m") + ", " + fmt(d.velErr, 2, "m/s") : "—"],
       ["foot", fmt(d.footSize[0], 2) + " × " + fmt(d.footSize[1], 2, "m")],
     ]);
+    // Every declared result field of summary.json (sim/run_metrics.hpp), under its own name.
+    setRows(document.getElementById("results"), m.fields.map((f) => {
+      const v = run[f.name];
+      const shown = v == null ? "—" : typeof v === "string" ? (v || "—") : f.milli ? String(mm(v)) : String(v);
+      return [f.name, shown + (v != null && f.unit && f.unit !== "0/1" ? " " + f.unit : "")];
+    }));
     const notes = document.getElementById("notes");
     for (const n of m.notes) { const p = document.createElement("div"); p.textContent = "• " + n; notes.appendChild(p); }
   }

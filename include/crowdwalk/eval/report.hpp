@@ -59,6 +59,8 @@ struct PairedComparison {
 /// Every pair of strategies (in grid order, A before B) in every context where both ran.
 [[nodiscard]] std::vector<PairedComparison> compare_strategies(const std::vector<RunRow>& rows);
 
+/// The cells.csv column names, in order.
+[[nodiscard]] std::vector<std::string> cells_columns();
 /// cells.csv: the settings of the cell, then runs, counts, each rate with lower/upper bounds,
 /// the medians and R_min (doc/runs-columns.md).
 [[nodiscard]] std::string cells_csv_text(const std::vector<CellStats>& cells);

@@ -12,7 +12,9 @@
 
 namespace crowdwalk::sim {
 
-/// The columns of trace.csv, comma-separated (doc/scenario-format.md describes them).
+/// The per-sample fields of trace.csv, declared once (name, type, unit, meaning), in column order.
+[[nodiscard]] const std::vector<FieldInfo>& trace_columns();
+/// Their names, comma-separated (the header line).
 [[nodiscard]] const std::string& trace_header();
 /// Writes the header line and one line per record.
 void write_trace_csv(std::ostream& out, const std::vector<CycleRecord>& records);

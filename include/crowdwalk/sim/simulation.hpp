@@ -12,22 +12,13 @@
 
 #include "crowdwalk/crowd/crowd.hpp"
 #include "crowdwalk/sim/reference_schedule.hpp"
+#include "crowdwalk/sim/run_metrics.hpp"
 #include "crowdwalk/sim/scenario.hpp"
 #include "crowdwalk/strategies/strategy.hpp"
 #include "crowdwalk/walking/plant.hpp"
 #include "crowdwalk/walking/walking_mpc.hpp"
 
 namespace crowdwalk::sim {
-
-/// How a run ended (formulation §6).
-enum class Outcome : std::uint8_t {
-  kSuccess,    ///< the whole duration without failure
-  kCollision,  ///< a true distance robot–person < d0 − simulation.feasibility_tolerance
-  kFall,       ///< the applied CoP outside the support, or the leg length exceeded, by more than the tolerance
-};
-/// "success", "collision", "fall".
-[[nodiscard]] std::string_view to_string(Outcome outcome);
-[[nodiscard]] inline bool is_failure(Outcome outcome) { return outcome != Outcome::kSuccess; }
 
 /// What failed: "" (success), "collision", or a fall: "infeasible_cop" (the applied CoP left the
 /// support polygon), "infeasible_leg" (leg length exceeded), "infeasible_cop_and_leg" (both in
@@ -95,35 +86,10 @@ struct FootstepSample {
   walking::Foot foot;  ///< centre [m] and yaw [rad]
 };
 
-/// Statistics of a run (what summary.json reports besides the settings).
-struct RunSummary {
-  Outcome outcome = Outcome::kSuccess;
-  double end_time = 0.0;  ///< time of the failure, or the duration
-  Index cycles = 0;
-  Index solves = 0;
-  Index steps = 0;                       ///< footsteps landed
-  Index solver_not_solved = 0;           ///< solves whose status was not "solved"
-  std::vector<Index> level_unsatisfied;  ///< per level, solves where it was not satisfied
-  Vector2 mean_velocity{0.0, 0.0};       ///< mean CoM velocity over t ≥ velocity_average_start
-  double max_cop_violation = 0.0;        ///< over every sample checked [m]
-  double max_leg_excess = 0.0;           ///< [m]
-  double solve_time_median_us = 0.0, solve_time_p95_us = 0.0, solve_time_max_us = 0.0;
-  double cycle_time_median_us = 0.0;  ///< build + solve
-  double iterations_median = 0.0;
-  Index iterations_max = 0;
-  // Failures and alarms (formulation §6):
-  FailureType failure_type = FailureType::kNone;
-  std::optional<double> failure_time;       ///< [s]
-  std::optional<double> first_alarm_time;   ///< [s]
-  double anticipation_time = 0.0;           ///< failure − start of the alarm standing before it; 0 if none
-  bool false_alarm = false;                 ///< an alarm in a run without failure
-  Index alarm_cycles = 0;
-  std::optional<Index> collided_person;     ///< id
-  std::optional<double> collision_robot_velocity;   ///< ċ·n [m/s], n from robot to person
-  std::optional<double> collision_person_velocity;  ///< −ṁ·n [m/s]
-  std::optional<double> collision_distance;         ///< true distance at the collision [m]
-  double min_distance = kInfinity;          ///< over the run [m]
-  Vector2 final_com{0.0, 0.0};              ///< CoM at end_time [m]
+/// Statistics of a run: the declared result fields (RunMetrics, sim/run_metrics.hpp) and what
+/// summary.json says of the run besides them (per-level counts, provenance).
+struct RunSummary : RunMetrics {
+  std::vector<Index> level_unsatisfied;     ///< per level, solves where it was not satisfied
   // Provenance:
   std::uint64_t seed = 0;                   ///< the run's seed
   std::optional<std::uint64_t> crowd_seed;  ///< generated crowds

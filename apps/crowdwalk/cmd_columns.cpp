@@ -1,0 +1,23 @@
+// crowdwalk columns [--markdown]: the machine-readable list of every output column, written from
+// the declarations (eval/columns.hpp); --markdown prints the table of the per-run result fields
+// that doc/runs-columns.md holds.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "crowdwalk/eval/columns.hpp"
+
+namespace crowdwalk::app {
+
+void add_columns_command(CLI::App& app) {
+  auto markdown = std::make_shared<bool>(false);
+  CLI::App* cmd = app.add_subcommand(
+      "columns", "Print the columns of runs.csv, summary.json, trace.csv and cells.csv as JSON, from their declarations");
+  cmd->add_flag("--markdown", *markdown, "The table of the per-run result fields (doc/runs-columns.md) instead");
+  cmd->callback([markdown] {
+    const std::string text = *markdown ? eval::run_fields_markdown() : eval::columns_json();
+    std::fwrite(text.data(), 1, text.size(), stdout);
+  });
+}
+
+}  // namespace crowdwalk::app

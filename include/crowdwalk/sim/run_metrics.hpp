@@ -1,0 +1,159 @@
+// The per-run result fields, declared once (name, type, unit, meaning). This one list makes the
+// struct RunMetrics and is what every output of a run's results is written from: summary.json
+// (sim/run_output), runs.csv and its journal (eval/run_row), the viewer's run data
+// (apps/crowdwalk/viewer), the report's per-field table (eval/report) and the machine-readable
+// column list (`crowdwalk columns`), which doc/runs-columns.md and the Python scripts are checked
+// against (tests/apps/test_columns.py).
+//
+// To add a per-run field: one X(...) line below, and its computation (sim::Simulation::run or
+// sim::summarize). Nothing else.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "crowdwalk/core/types.hpp"
+
+namespace crowdwalk::sim {
+
+/// How a run ended (formulation §6).
+enum class Outcome : std::uint8_t {
+  kSuccess,    ///< the whole duration without failure
+  kCollision,  ///< a true distance robot–person < d0 − simulation.feasibility_tolerance
+  kFall,       ///< the applied CoP outside the support, or the leg length exceeded, by more than the tolerance
+};
+/// "success", "collision", "fall".
+[[nodiscard]] std::string_view to_string(Outcome outcome);
+[[nodiscard]] std::optional<Outcome> outcome_from_string(std::string_view text);
+[[nodiscard]] inline bool is_failure(Outcome outcome) { return outcome != Outcome::kSuccess; }
+
+/// kTiming fields measure the machine (not reproducible); comparisons of runs ignore them.
+enum class FieldKind : std::uint8_t { kResult, kTiming };
+
+/// X(name, C++ type, unit, kind, meaning). The order is the order of the runs.csv columns and of
+/// summary.json's result keys. Optional fields are empty (runs.csv) or null (summary.json) when
+/// they do not apply; the meaning says when.
+#define CROWDWALK_RUN_FIELDS(X)                                                                                         \
+  X(outcome, Outcome, "", kResult,                                                                                      \
+    "success (the whole duration without failure), collision or fall (formulation §6)")                                 \
+  X(failure_type, std::string, "", kResult,                                                                             \
+    "empty for a success; collision, or the reason of a fall: infeasible_cop (the applied CoP left the support "       \
+    "polygon by more than the tolerance), infeasible_leg (leg length exceeded), infeasible_cop_and_leg (both)")        \
+  X(failure_time, std::optional<double>, "s", kResult, "time of the failure; empty for a success")                     \
+  X(first_alarm_time, std::optional<double>, "s", kResult,                                                             \
+    "time of the first control cycle with the strategy's alarm raised; empty without alarm")                            \
+  X(anticipation_time, std::optional<double>, "s", kResult,                                                            \
+    "failure time − the start of the alarm still standing just before the failure (0 when the alarm was down "        \
+    "then; Fig. 4, right); empty for a success")                                                                        \
+  X(false_alarm, bool, "0/1", kResult, "1 for a run that raised an alarm and ended without failure")                   \
+  X(alarm_cycles, Index, "", kResult, "control cycles with the alarm raised (up to the failure)")                      \
+  X(collision_robot_velocity, std::optional<double>, "m/s", kResult,                                                   \
+    "ċ·n at the collision, n the unit vector from the robot's CoM to the person: negative when the robot moves "       \
+    "away (Tables IV–V, Robot); empty without collision")                                                               \
+  X(collision_person_velocity, std::optional<double>, "m/s", kResult,                                                  \
+    "−ṁ·n at the collision: positive when the person approaches (Tables IV–V, Person); empty without collision")       \
+  X(collided_person, std::optional<Index>, "", kResult, "id of the person hit; empty without collision")               \
+  X(collision_distance, std::optional<double>, "m", kResult,                                                           \
+    "true distance robot CoM – person centre at the collision (< d0); empty without collision")                        \
+  X(min_distance, std::optional<double>, "m", kResult,                                                                 \
+    "smallest true distance robot CoM – person centre over the run; empty without people")                             \
+  X(end_time, double, "s", kResult,                                                                                    \
+    "the failure time, or the duration (a failure in the very last cycle keeps the duration)")                          \
+  X(final_com_x, double, "m", kResult, "the CoM's x at the end of the run (it starts at 0 walking toward +x)")        \
+  X(final_com_y, double, "m", kResult, "the CoM's y at the end of the run")                                            \
+  X(mean_velocity_x, double, "m/s", kResult, "mean CoM x velocity over t ≥ simulation.velocity_average_start")       \
+  X(mean_velocity_y, double, "m/s", kResult, "mean CoM y velocity over t ≥ simulation.velocity_average_start")       \
+  X(max_cop_violation, double, "m", kResult,                                                                           \
+    "largest distance of the applied CoP outside the support, measured on the plant")                                  \
+  X(max_leg_excess, double, "m", kResult, "largest excess of the leg length, measured on the plant")                  \
+  X(cycles, Index, "", kResult, "control cycles simulated (T = 0.1 s each)")                                           \
+  X(solves, Index, "", kResult,                                                                                        \
+    "hierarchies solved over the run (several per cycle for deferrable-stop's scan, none while following a stored "    \
+    "plan or standing)")                                                                                                \
+  X(steps, Index, "", kResult, "footsteps landed")                                                                     \
+  X(solver_not_solved, Index, "", kResult, "solves whose status was not solved")                                      \
+  X(iterations_median, double, "", kResult, "median of the solver iterations per cycle that solved")                  \
+  X(iterations_max, Index, "", kResult, "the largest number of solver iterations in a cycle that solved")             \
+  X(solve_time_median_us, double, "µs", kTiming, "median solver time per cycle that solved (not deterministic)")      \
+  X(solve_time_p95_us, double, "µs", kTiming, "its 95th percentile (not deterministic)")                              \
+  X(solve_time_max_us, double, "µs", kTiming, "its maximum (not deterministic)")                                      \
+  X(cycle_time_median_us, double, "µs", kTiming, "median build + solve time per cycle (not deterministic)")
+
+/// What a declared field is, for writers of column lists and documentation.
+struct FieldInfo {
+  const char* name;
+  const char* type;  ///< "outcome", "text", "number", "integer", "0/1"
+  const char* unit;  ///< "" when none
+  FieldKind kind;
+  bool optional;     ///< may be empty (runs.csv) / null (summary.json)
+  const char* meaning;
+};
+
+namespace detail {
+template <class T>
+struct FieldType {
+  static constexpr bool optional = false;
+  static constexpr const char* text = std::is_same_v<T, Outcome>      ? "outcome"
+                                      : std::is_same_v<T, std::string> ? "text"
+                                      : std::is_same_v<T, bool>        ? "0/1"
+                                      : std::is_same_v<T, double>      ? "number"
+                                                                       : "integer";
+};
+template <class T>
+struct FieldType<std::optional<T>> : FieldType<T> {
+  static constexpr bool optional = true;
+};
+}  // namespace detail
+
+/// The results of one run (what a run of a sweep contributes to runs.csv): the fields of
+/// CROWDWALK_RUN_FIELDS, value-initialised (success, empty, 0).
+struct RunMetrics {
+#define CROWDWALK_RUN_FIELD_MEMBER(name, type, unit, kind, meaning) type name{};
+  CROWDWALK_RUN_FIELDS(CROWDWALK_RUN_FIELD_MEMBER)
+#undef CROWDWALK_RUN_FIELD_MEMBER
+
+  /// The declarations, in order.
+  [[nodiscard]] static const std::vector<FieldInfo>& fields();
+
+  /// Calls f(name, field) for every field in declaration order.
+  template <class F>
+  void visit(F&& f) {
+    visit_fields(*this, f);
+  }
+  template <class F>
+  void visit(F&& f) const {
+    visit_fields(*this, f);
+  }
+  /// Calls f(const FieldInfo&, field) for every field in declaration order.
+  template <class F>
+  void visit_declared(F&& f) const {
+    std::size_t i = 0;
+    visit_fields(*this, [&](const char*, const auto& field) { f(fields()[i++], field); });
+  }
+  template <class S, class F>
+  static void visit_fields(S& s, F&& f) {
+#define CROWDWALK_RUN_FIELD_VISIT(name, type, unit, kind, meaning) f(#name, s.name);
+    CROWDWALK_RUN_FIELDS(CROWDWALK_RUN_FIELD_VISIT)
+#undef CROWDWALK_RUN_FIELD_VISIT
+  }
+
+  /// Equal results, the kTiming fields aside.
+  [[nodiscard]] bool same_outcome(const RunMetrics& other) const;
+  bool operator==(const RunMetrics&) const = default;
+};
+
+inline const std::vector<FieldInfo>& RunMetrics::fields() {
+  static const std::vector<FieldInfo> list{
+#define CROWDWALK_RUN_FIELD_INFO(name, type, unit, kind, meaning) \
+  FieldInfo{#name, detail::FieldType<type>::text, unit, FieldKind::kind, detail::FieldType<type>::optional, meaning},
+      CROWDWALK_RUN_FIELDS(CROWDWALK_RUN_FIELD_INFO)
+#undef CROWDWALK_RUN_FIELD_INFO
+  };
+  return list;
+}
+
+}  // namespace crowdwalk::sim
