@@ -35,7 +35,7 @@ TEST(CollisionDistance, ABlindRobotCollidesAtTheFirstRecordCloserThanTheGivenDis
   const crowd::Crowd person = one_person({4.0, 0.6}, {0.0, 0.0});
   const RunResult wide_margin = Simulation(s, person).run();
   ASSERT_EQ(wide_margin.summary.outcome, Outcome::kSuccess);  // d0 = strategy.min_separation = 0.5
-  ASSERT_LT(wide_margin.summary.min_distance, 0.699);
+  ASSERT_LT(wide_margin.summary.min_distance.value(), 0.699);
 
   s.simulation.collision_distance = 0.7;
   const RunResult run = Simulation(s, person).run();
@@ -60,7 +60,7 @@ TEST(CollisionDistance, AStrategyPlansWithItsMarginWhateverCountsAsACollision) {
   const crowd::Crowd person = one_person({6.0, 0.0}, {-1.0, 0.0});
   const RunResult planned = Simulation(s, person).run();
   ASSERT_EQ(planned.summary.outcome, Outcome::kSuccess);
-  ASSERT_LT(planned.summary.min_distance, 1.499);
+  ASSERT_LT(planned.summary.min_distance.value(), 1.499);
 
   // Counting 1.5 m as a collision changes no decision: the run stops at the first record of the
   // same run closer than 1.5 m − tolerance.
