@@ -29,6 +29,7 @@ struct ReportOptions {
   std::string python = "/usr/bin/python3";
   std::string scripts;
   bool no_plots = false;
+  bool allow_fake = false;
 };
 
 std::string quote(const std::string& s) {
@@ -54,7 +55,8 @@ fs::path scripts_folder(const ReportOptions& o) {
 
 /// Runs plots.py; returns the plot files it wrote (relative to the report folder), or an empty
 /// list and the reason in `problem`.
-std::vector<std::string> draw_plots(const ReportOptions& o, const fs::path& report, std::string& problem) {
+std::vector<std::string> draw_plots(const ReportOptions& o, const fs::path& report, const std::string& mark,
+                                    std::string& problem) {
   const fs::path script = scripts_folder(o) / "plots.py";
   if (!fs::exists(script)) {
     problem = "plots.py not found (looked in " + script.parent_path().string() + "; give --scripts DIR)";
@@ -62,7 +64,8 @@ std::vector<std::string> draw_plots(const ReportOptions& o, const fs::path& repo
   }
   const std::string command = quote(o.python) + " " + quote(script.string()) + " --runs " +
                               quote((fs::path(o.dir) / "runs.csv").string()) + " --cells " +
-                              quote((report / "cells.csv").string()) + " --out " + quote(report.string());
+                              quote((report / "cells.csv").string()) + " --out " + quote(report.string()) +
+                              (mark.empty() ? std::string() : " --mark " + quote(mark));
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) {
     problem = "cannot start " + o.python;
@@ -93,6 +96,8 @@ std::vector<std::string> draw_plots(const ReportOptions& o, const fs::path& repo
 void run_report(const ReportOptions& o) {
   const fs::path dir = o.dir;
   const eval::Manifest manifest = eval::read_manifest(dir);
+  // A sweep of invented records (--runner fake) is not reported as a real one.
+  eval::check_reportable(manifest, dir.string(), o.allow_fake);
   const fs::path csv = dir / "runs.csv";
   if (!fs::exists(csv)) {
     throw InvalidInput(dir.string() + ": expected runs.csv (written when the sweep is complete), got none: finish the "
@@ -105,7 +110,7 @@ void run_report(const ReportOptions& o) {
   eval::write_file_durably(report / "paired.csv", eval::paired_csv_text(eval::compare_strategies(rows)));
   std::vector<std::string> plots;
   std::string problem;
-  if (!o.no_plots) plots = draw_plots(o, report, problem);
+  if (!o.no_plots) plots = draw_plots(o, report, eval::runner_mark(manifest), problem);
   std::string md = eval::report_markdown(manifest, rows, plots);
   if (!problem.empty()) md += "\n**Plots not drawn:** " + problem + ".\n";
   eval::write_file_durably(report / "report.md", md);
@@ -122,6 +127,8 @@ void add_report_command(CLI::App& app) {
   cmd->add_option("--python", o->python, "Python with matplotlib [default /usr/bin/python3]");
   cmd->add_option("--scripts", o->scripts, "Folder of plots.py [default: the source tree's scripts/report]");
   cmd->add_flag("--no-plots", o->no_plots, "Tables only");
+  cmd->add_flag("--allow-fake", o->allow_fake,
+                "Report a sweep whose runner is not the simulation (--runner fake), every page and plot marked");
   cmd->callback([o] { run_report(*o); });
 }
 

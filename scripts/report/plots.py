@@ -55,8 +55,14 @@ def varying(rows, names):
     return [n for n in names if len({r[n] for r in rows}) > 1]
 
 
+MARK = None  # --mark TEXT: written across every figure (a sweep whose runner is not the simulation)
+
+
 def save(fig, out, name, written):
     fig.tight_layout()
+    if MARK:
+        fig.text(0.5, 0.5, MARK, ha="center", va="center", rotation=25, fontsize=16, color="#d62728", alpha=0.45,
+                 transform=fig.transFigure, zorder=100)
     fig.savefig(os.path.join(out, name + ".png"), dpi=120, metadata={"Software": None})
     fig.savefig(os.path.join(out, name + ".svg"), metadata={"Date": None})
     plt.close(fig)
@@ -241,7 +247,10 @@ def main():
     parser.add_argument("--runs", required=True, help="runs.csv of a sweep folder")
     parser.add_argument("--cells", required=True, help="cells.csv written by crowdwalk report")
     parser.add_argument("--out", required=True, help="folder of the figures")
+    parser.add_argument("--mark", help="text written across every figure (crowdwalk report --allow-fake)")
     args = parser.parse_args()
+    global MARK
+    MARK = args.mark
     runs = read_csv(args.runs)
     cells = read_csv(args.cells)
     os.makedirs(args.out, exist_ok=True)

@@ -12,6 +12,7 @@ std::string Manifest::to_json() const {
   j["format"] = "crowdwalk-sweep-manifest";
   j["format_version"] = 1;
   j["program_version"] = program_version;
+  j["runner"] = runner;
   j["sweep_hash"] = sweep_hash;
   j["sweep"] = {{"source", sweep_source}, {"sha256", sweep_sha256}, {"text", sweep_text}};
   j["scenario"] = {{"path", scenario_path}, {"sha256", scenario_sha256}, {"text", scenario_text}};
@@ -43,6 +44,7 @@ Manifest Manifest::from_json(const std::string& text, const std::string& source)
   Manifest m;
   try {
     m.program_version = j.at("program_version").get<std::string>();
+    m.runner = j.value("runner", std::string());  // absent in manifests written before it was recorded
     m.sweep_hash = j.at("sweep_hash").get<std::string>();
     m.sweep_source = j.at("sweep").at("source").get<std::string>();
     m.sweep_sha256 = j.at("sweep").at("sha256").get<std::string>();

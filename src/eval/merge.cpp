@@ -31,6 +31,10 @@ MergeResult merge_sweeps(const std::vector<fs::path>& shard_dirs, const fs::path
       throw InvalidInput(name + ": was written by crowdwalk " + m.program_version + ", " + first_name + " by crowdwalk " +
                          first.program_version + " (shards of one sweep come from one program)");
     }
+    if (m.runner != first.runner) {
+      throw InvalidInput(name + ": holds runs of the runner '" + m.runner + "', " + first_name + " of '" + first.runner +
+                         "' (shards of one sweep come from one runner)");
+    }
     if (m.shard.count != first.shard.count) {
       throw InvalidInput(name + ": holds shard " + to_string(m.shard) + ", " + first_name + " shard " +
                          to_string(first.shard) + " (expected shards of one split)");

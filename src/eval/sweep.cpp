@@ -125,9 +125,11 @@ CrowdSets prepare_crowds(const SweepSpec& spec, const fs::path& out, Manifest& m
   return result;
 }
 
-Manifest fresh_manifest(const SweepSpec& spec, const Shard& shard, Index total, Index shard_runs) {
+Manifest fresh_manifest(const SweepSpec& spec, const Shard& shard, Index total, Index shard_runs,
+                        std::string_view runner) {
   Manifest m;
   m.program_version = program_version();
+  m.runner = std::string(runner);
   m.sweep_source = spec.source;
   m.sweep_text = spec.text;
   m.sweep_sha256 = sha256_hex(spec.text);
@@ -142,9 +144,14 @@ Manifest fresh_manifest(const SweepSpec& spec, const Shard& shard, Index total, 
 }
 
 /// The manifest of an existing sweep folder, after checking that it is this sweep and shard.
-Manifest existing_manifest(const fs::path& out, const SweepSpec& spec, const Shard& shard) {
+Manifest existing_manifest(const fs::path& out, const SweepSpec& spec, const Shard& shard, std::string_view runner) {
   Manifest m = read_manifest(out);
   const std::string where = (out / "manifest.json").string();
+  if (m.runner != runner) {
+    throw InvalidInput(out.string() + ": holds runs of the runner '" + m.runner + "' (" + where + "), not '" +
+                       std::string(runner) + "': resume with --runner " + (m.runner.empty() ? "sim" : m.runner) +
+                       ", or use another --out folder");
+  }
   if (m.sweep_hash != spec.hash()) {
     throw InvalidInput(out.string() + ": holds another sweep (" + where + ": sweep hash " + m.sweep_hash + " of " +
                        m.sweep_source + "; " + spec.source + " has " + spec.hash() + "): use another --out folder");
@@ -197,7 +204,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   Manifest manifest;
   bool manifest_changed = false;
   if (fs::exists(manifest_path)) {
-    manifest = existing_manifest(out, spec, shard);
+    manifest = existing_manifest(out, spec, shard, first_runner->name());
   } else {
     for (const auto& entry : fs::directory_iterator(out)) {
       const std::string name = entry.path().filename().string();
@@ -206,7 +213,8 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
                            "' and no manifest.json");
       }
     }
-    manifest = fresh_manifest(spec, shard, static_cast<Index>(runs.size()), static_cast<Index>(mine.size()));
+    manifest = fresh_manifest(spec, shard, static_cast<Index>(runs.size()), static_cast<Index>(mine.size()),
+                              first_runner->name());
     write_file_durably(manifest_path, manifest.to_json());
   }
 

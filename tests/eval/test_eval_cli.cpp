@@ -209,10 +209,27 @@ TEST_F(Cli, RefusalsExitWithCodeTwoBeforeAnyRun) {
 
 TEST_F(Cli, ReportWritesTablesAndPlots) {
   ASSERT_EQ(run({"sweep", smoke(), "--out", path("s"), "--runner", "fake"}).code, 0);
-  const Exit report = run({"report", path("s")});
+  EXPECT_NE(read_text_file(dir_ / "s/manifest.json").find("\"runner\": \"fake\""), std::string::npos);
+  // A fake sweep is refused, nothing written, unless asked; then every heading carries the mark.
+  const Exit refused = run({"report", path("s")});
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_EQ(refused.err, "crowdwalk: error: " + path("s") +
+                             ": expected a sweep of the simulation (manifest.json runner 'sim'), got runner 'fake' "
+                             "(invented records, not simulated runs): refused; --allow-fake writes the report with "
+                             "every page marked\n");
+  EXPECT_FALSE(fs::exists(dir_ / "s/report"));
+  const Exit report = run({"report", path("s"), "--allow-fake"});
   ASSERT_EQ(report.code, 0) << report.err;
   const std::string md = read_text_file(dir_ / "s/report/report.md");
-  EXPECT_NE(md.find("## Outcomes per cell"), std::string::npos);
+  EXPECT_NE(md.find("## Outcomes per cell — NOT A SIMULATION (runner 'fake')"), std::string::npos) << md;
+  std::size_t headings = 0, marked = 0;
+  for (std::size_t at = md.find("\n#"); at != std::string::npos; at = md.find("\n#", at + 1)) {
+    ++headings;
+    const std::string line = md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+    marked += line.find("NOT A SIMULATION (runner 'fake')") != std::string::npos;
+  }
+  EXPECT_GE(headings, 8u);
+  EXPECT_EQ(marked, headings) << md;
   EXPECT_TRUE(fs::exists(dir_ / "s/report/cells.csv"));
   EXPECT_TRUE(fs::exists(dir_ / "s/report/paired.csv"));
   const bool matplotlib = std::system("/usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null") == 0;
@@ -225,7 +242,7 @@ TEST_F(Cli, ReportWritesTablesAndPlots) {
   // A folder whose sweep is not finished has no runs.csv: refused with the reason.
   ASSERT_EQ(run({"sweep", smoke(), "--out", path("t"), "--runner", "fake"}).code, 0);
   fs::remove(dir_ / "t/runs.csv");
-  const Exit unfinished = run({"report", path("t")});
+  const Exit unfinished = run({"report", path("t"), "--allow-fake"});
   EXPECT_EQ(unfinished.code, 2);
   EXPECT_NE(unfinished.err.find("expected runs.csv"), std::string::npos) << unfinished.err;
 }

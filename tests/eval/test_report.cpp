@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "crowdwalk/core/error.hpp"
+#include "crowdwalk/sim/run_metrics.hpp"
 #include "crowdwalk/eval/report.hpp"
 
 namespace crowdwalk::eval {
@@ -118,6 +120,7 @@ TEST(Report, VaryingSettingsCsvAndMarkdown) {
   const std::string paired = paired_csv_text(compare_strategies(v));
   EXPECT_NE(paired.find(",emergency-stop,relaxed-collisions,4,0,3,0,1,0.25\n"), std::string::npos) << paired;
   Manifest m;
+  m.runner = "sim";
   m.sweep_source = "s.yaml";
   m.total_runs = 16;
   m.complete = true;
@@ -129,6 +132,23 @@ TEST(Report, VaryingSettingsCsvAndMarkdown) {
   }
   EXPECT_NE(md.find("| emergency-stop | 4 | 4 | 75.0 [30.1, 95.4] |"), std::string::npos) << md;
   EXPECT_NE(md.find("**Varying:** strategy, R [m]."), std::string::npos);
+  EXPECT_NE(md.find("| runner | sim |"), std::string::npos);
+  EXPECT_EQ(md.find("NOT A SIMULATION"), std::string::npos);
+  // Every declared numeric run field has a row in the run-field table.
+  for (const sim::FieldInfo& f : sim::RunMetrics::fields()) {
+    const std::string type = f.type;
+    if (f.kind == sim::FieldKind::kTiming || (type != "number" && type != "integer")) continue;
+    EXPECT_NE(md.find("| `" + std::string(f.name) + "` |"), std::string::npos) << f.name;
+  }
+  // A manifest of another runner, or of none: refused unless allowed, then marked.
+  m.runner = "fake";
+  EXPECT_THROW(check_reportable(m, "d", false), InvalidInput);
+  EXPECT_NO_THROW(check_reportable(m, "d", true));
+  const std::string fake = report_markdown(m, v, {});
+  EXPECT_EQ(fake.rfind("# Sweep report — NOT A SIMULATION (runner 'fake')\n", 0), 0u) << fake;
+  m.runner = "";
+  EXPECT_THROW(check_reportable(m, "d", false), InvalidInput);
+  EXPECT_NE(report_markdown(m, v, {}).find("## Solver — RUNNER NOT RECORDED"), std::string::npos);
 }
 
 }  // namespace

@@ -46,6 +46,7 @@ class ThrowingRunner final : public Runner {
  public:
   ThrowingRunner(std::atomic<int>& calls, int throw_at) : calls_(calls), throw_at_(throw_at) {}
   void check(const RunSpec& spec) const override { fake_.check(spec); }
+  std::string_view name() const override { return "fake"; }
   RunRecord run(const RunSpec& spec, const crowd::Crowd& crowd) override {
     if (calls_.fetch_add(1) >= throw_at_) throw std::runtime_error("killed");
     return fake_.run(spec, crowd);
@@ -139,6 +140,7 @@ TEST_F(Sweep, OneRunnerPerThread) {
     std::optional<std::thread::id> owner;
     FakeRunner fake;
     void check(const RunSpec&) const override {}
+    std::string_view name() const override { return "fake"; }
     RunRecord run(const RunSpec& spec, const crowd::Crowd& crowd) override {
       if (!owner) owner = std::this_thread::get_id();
       EXPECT_EQ(*owner, std::this_thread::get_id()) << "a runner was shared between threads";
@@ -406,6 +408,7 @@ TEST_F(Sweep, EditedCrowdFileIsRefusedOnResume) {
 
 TEST_F(Sweep, ImpossibleRunIsRefusedBeforeAnyRunStarts) {
   struct Picky final : Runner {
+    std::string_view name() const override { return "fake"; }
     void check(const RunSpec& spec) const override {
       require(spec.fov_radius != 4.0 || spec.strategy != "relaxed-all", "fov_radius: expected anything but 4");
     }
@@ -429,6 +432,7 @@ TEST_F(Sweep, ImpossibleRunIsRefusedBeforeAnyRunStarts) {
 TEST_F(Sweep, BadRecordFromTheRunnerStopsTheSweep) {
   struct Liar final : Runner {
     void check(const RunSpec&) const override {}
+    std::string_view name() const override { return "fake"; }
     RunRecord run(const RunSpec&, const crowd::Crowd&) override {
       RunRecord r;
       r.failure_time = 1.0;  // a success with a failure time

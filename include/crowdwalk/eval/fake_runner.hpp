@@ -15,6 +15,8 @@ class FakeRunner final : public Runner {
 
   /// Accepts every run of a validated sweep.
   void check(const RunSpec& spec) const override;
+  /// "fake".
+  [[nodiscard]] std::string_view name() const override { return "fake"; }
   /// Throws crowdwalk::InvalidInput when the crowd does not have spec.crowd_size people.
   [[nodiscard]] RunRecord run(const RunSpec& spec, const crowd::Crowd& crowd) override;
 

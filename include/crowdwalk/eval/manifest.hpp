@@ -18,6 +18,9 @@ struct CrowdFileHash {
 
 struct Manifest {
   std::string program_version;  ///< program_version() of the program that wrote it
+  /// Runner::name() of the runs: "sim" for the simulation, "fake" for invented records
+  /// (`--runner fake`); "" in a manifest written before the runner was recorded.
+  std::string runner;
   std::string sweep_source;     ///< the sweep file's path as given
   std::string sweep_text;       ///< its text
   std::string sweep_sha256;     ///< SHA-256 of sweep_text

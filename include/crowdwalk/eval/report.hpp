@@ -71,7 +71,14 @@ struct PairedComparison {
 /// the crowd columns excluded).
 [[nodiscard]] std::vector<std::string> varying_settings(const std::vector<RunRow>& rows);
 
-/// The report's Markdown: sweep, fixed and varying settings, the cell table, the Fig. 4 and
+/// "" for a sweep of the simulation (manifest runner "sim"); otherwise the mark that every heading
+/// and plot of its report carries ("NOT A SIMULATION (runner 'fake')", "RUNNER NOT RECORDED").
+[[nodiscard]] std::string runner_mark(const Manifest& manifest);
+/// Throws crowdwalk::InvalidInput "<dir>: expected a sweep of the simulation (…), got runner 'fake'
+/// …: refused; --allow-fake …" unless the manifest's runner is "sim" or `allow_fake`.
+void check_reportable(const Manifest& manifest, const std::string& dir, bool allow_fake);
+
+/// The report's Markdown (one function per section): sweep, fixed and varying settings, the cell table, the Fig. 4 and
 /// Tables IV–V analogues, paired comparisons, false alarms, anticipation times, d0, solver
 /// times; `plots` are image files (relative to the report folder) to show.
 [[nodiscard]] std::string report_markdown(const Manifest& manifest, const std::vector<RunRow>& rows,

@@ -19,6 +19,9 @@ class Runner {
   /// Called for every run of the sweep before the first one starts: throws crowdwalk::InvalidInput
   /// naming the setting when the run is impossible (e.g. a horizon that is not a multiple of T).
   virtual void check(const RunSpec& spec) const = 0;
+  /// What runs: "sim" (the closed-loop simulation), "fake" (invented records, FakeRunner), …;
+  /// recorded in the manifest, and a report refuses anything but "sim" unless asked.
+  [[nodiscard]] virtual std::string_view name() const = 0;
   /// The run on `crowd` (crowd `spec.crowd_index` of the (M, ṁˣ) set). Deterministic apart from
   /// the solver-time fields. Throws on bad input only; failures of the robot are outcomes.
   [[nodiscard]] virtual RunRecord run(const RunSpec& spec, const crowd::Crowd& crowd) = 0;

@@ -32,6 +32,8 @@ class SimRunner final : public Runner {
 
   /// run_scenario(base, spec).validate(): e.g. a horizon that is not a multiple of T.
   void check(const RunSpec& spec) const override;
+  /// "sim".
+  [[nodiscard]] std::string_view name() const override { return "sim"; }
   /// sim::Simulation(run_scenario(base, spec), crowd).run(), summarized.
   [[nodiscard]] RunRecord run(const RunSpec& spec, const crowd::Crowd& crowd) override;
 
