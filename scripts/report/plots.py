@@ -31,11 +31,12 @@ import numpy as np  # noqa: E402
 
 REFERENCE_SPEED = 0.5  # ċˣ_ref of eq. (12) [m/s]
 SETTINGS = ["strategy", "horizon", "fov_radius", "crowd_speed", "crowd_size", "position_error",
-            "velocity_error", "d0", "duration"]
+            "velocity_error", "d0", "crowd_model", "sees_robot", "duration"]
 # Plain labels: the combining accents of ṁ̃ do not render in matplotlib's default font.
 LABELS = {"strategy": "strategy", "horizon": "H [s]", "fov_radius": "R [m]", "crowd_speed": "crowd speed [m/s]",
           "crowd_size": "M", "position_error": "position error bound [m]",
-          "velocity_error": "velocity error bound [m/s]", "d0": "d0 [m]", "duration": "duration [s]"}
+          "velocity_error": "velocity error bound [m/s]", "d0": "d0 [m]", "crowd_model": "crowd model",
+          "sees_robot": "sees robot", "duration": "duration [s]"}
 
 plt.rcParams["svg.hashsalt"] = "crowdwalk"  # reproducible SVG ids
 plt.rcParams["figure.dpi"] = 100
