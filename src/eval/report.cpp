@@ -471,8 +471,6 @@ std::string plots_section(const ReportContext& ctx, const std::vector<std::strin
   }
   md += "Data: `cells.csv` (one row per cell, every rate with its interval) and `paired.csv` beside this file; "
         "columns in doc/runs-columns.md.\n";
-  md += "Data: `cells.csv` (one row per cell, every rate with its interval) and `paired.csv` beside this file; "
-        "columns in doc/runs-columns.md.\n";
   return md;
 }
 
