@@ -226,6 +226,10 @@ TEST_F(Cli, ReportWritesTablesAndPlots) {
   for (std::size_t at = md.find("\n#"); at != std::string::npos; at = md.find("\n#", at + 1)) {
     ++headings;
     const std::string line = md.substr(at + 1, md.find('\n', at + 1) - at - 1);
+    if (line.rfind("# ", 0) != 0 && line.rfind("## ", 0) != 0) {  // a section's own subheadings
+      --headings;
+      continue;
+    }
     marked += line.find("NOT A SIMULATION (runner 'fake')") != std::string::npos;
   }
   EXPECT_GE(headings, 8u);
