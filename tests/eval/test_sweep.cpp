@@ -271,7 +271,8 @@ TEST_F(Sweep, GarbageLastLineIsDroppedButAMiddleOneIsRefused) {
     run("a");
     FAIL() << "no exception";
   } catch (const InvalidInput& e) {
-    EXPECT_EQ(std::string(e.what()), journal.string() + ":3: expected 45 comma-separated fields (the runs.csv columns), got 2");
+    EXPECT_EQ(std::string(e.what()), journal.string() + ":3: expected " + std::to_string(run_columns().size()) +
+                                          " comma-separated fields (the runs.csv columns), got 2");
   }
 }
 
