@@ -25,12 +25,13 @@ sim::Scenario sweep_base_scenario(const SweepSpec& spec) {
     };
     if (root.IsMap()) {
       refuse("crowd", nullptr, "the sweep's stored crowd sets");
-      refuse("perception", nullptr, "grid.fov_radius and grid.uncertainty");
+      refuse("perception", nullptr, "grid.fov_radius, grid.uncertainty and grid.error_model");
       refuse("strategy", "name", "grid.strategy");
       refuse("strategy", "min_separation", "grid.d0");
       refuse("controller", "horizon", "grid.horizon");
       refuse("simulation", "duration", "the sweep's duration");
       refuse("simulation", "seed", "the run's seed");
+      refuse("simulation", "collision_distance", "grid.collision_d0, or grid.d0 without it");
     }
   } catch (const YAML::Exception&) {
     // parse_scenario below reports the syntax error with its position.
@@ -43,10 +44,18 @@ sim::Scenario run_scenario(const sim::Scenario& base, const RunSpec& spec) {
   s.use_strategy = true;
   s.strategy.name = spec.strategy;
   s.strategy.min_separation = spec.d0;
+  s.simulation.collision_distance = spec.collision_d0;
   s.controller.horizon = spec.horizon;
   s.perception.fov_radius = spec.fov_radius;
   s.perception.position_error_bound = spec.position_error;
   s.perception.velocity_error_bound = spec.velocity_error;
+  // RunSpec::error_model was checked by the sweep's parser; an unknown name is refused here too.
+  const auto model = crowd::error_model_from_string(spec.error_model);
+  if (!model) {
+    throw InvalidInput("error_model: expected one of " + std::string(crowd::error_model_names()) + ", got '" +
+                       spec.error_model + "'");
+  }
+  s.perception.error_model = *model;
   s.simulation.duration = spec.duration;
   s.simulation.seed = spec.run_seed;
   s.crowd = sim::CrowdSource{};  // the run's stored crowd is given to the simulation

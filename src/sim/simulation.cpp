@@ -197,6 +197,7 @@ RunResult Simulation::run(const CycleObserver& observer) {
   if (mpc_) mpc_->reset();
   if (strategy_) strategy_->reset();
   Random random(derive_seed(settings.seed, kPerceptionStream));
+  crowd::Perception perception(scenario_.perception);
 
   crowd_model_->reset();
   const std::vector<crowd::Person>& now = crowd_model_->people();
@@ -303,7 +304,7 @@ RunResult Simulation::run(const CycleObserver& observer) {
     robot_agent.position = r.com;
     robot_agent.velocity = r.com_velocity;
 
-    crowd::perceive(now, r.com, scenario_.perception, random, perceived);
+    perception.perceive(t, now, r.com, random, perceived);
     r.perceived = static_cast<Index>(perceived.size());
     {
       std::size_t q = 0;  // perceived people come in crowd order

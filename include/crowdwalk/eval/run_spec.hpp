@@ -17,7 +17,9 @@ struct RunSpec {
   Index crowd_size = 16;                     ///< M of the crowd set
   double position_error = 0.0;               ///< ‖m̃‖, perception error bound on positions [m]
   double velocity_error = 0.0;               ///< ‖ṁ̃‖, perception error bound on velocities [m/s]
-  double d0 = 0.5;                           ///< minimal separation, eq. (9), and the collision test [m]
+  std::string error_model = "exact";         ///< perception.error_model (crowd/perception_settings.hpp)
+  double d0 = 0.5;                           ///< planning distance d0 of eq. (9), strategy.min_separation [m]
+  double collision_d0 = 0.5;                 ///< distance of the collision test, simulation.collision_distance [m]
   std::string crowd_model = "constant-velocity";  ///< crowd.model: how the people move
   bool sees_robot = true;                    ///< crowd.sees_robot: reactive people avoid the robot
   Index crowd_index = 0;                     ///< k: the crowd crowd-<k>.csv of the set
@@ -43,7 +45,9 @@ struct RunSpec {
     f("crowd_size", s.crowd_size);
     f("position_error", s.position_error);
     f("velocity_error", s.velocity_error);
+    f("error_model", s.error_model);
     f("d0", s.d0);
+    f("collision_d0", s.collision_d0);
     f("crowd_model", s.crowd_model);
     f("sees_robot", s.sees_robot);
     f("crowd_index", s.crowd_index);
