@@ -16,6 +16,13 @@ std::string_view to_string(Outcome outcome) {
   return "unknown";
 }
 
+std::optional<Outcome> outcome_from_string(std::string_view text) {
+  for (const Outcome o : {Outcome::kSuccess, Outcome::kCollision, Outcome::kFall}) {
+    if (text == to_string(o)) return o;
+  }
+  return std::nullopt;
+}
+
 std::string_view to_string(FailureType type) {
   switch (type) {
     case FailureType::kNone:
