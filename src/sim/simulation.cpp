@@ -173,7 +173,10 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
   std::vector<double> solve_times, cycle_times, iterations;
   Index averaged = 0;
   Vector2 velocity_sum = Vector2::Zero();
+  constexpr double kPersonalZone = 1.2;  // [m], Hall's personal distance (its far phase ends at 1.2 m)
+  Index in_personal_zone = 0;
   for (const CycleRecord& r : records) {
+    if (r.t < end_time - 1e-9 && r.min_distance < kPersonalZone) ++in_personal_zone;
     s.max_cop_violation = std::max(s.max_cop_violation, r.cop_violation);
     s.max_leg_excess = std::max(s.max_leg_excess, r.leg_excess);
     if (r.t >= scenario.simulation.velocity_average_start - 1e-9) {
@@ -202,6 +205,7 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
   s.solve_time_max_us = solve_times.empty() ? 0.0 : *std::max_element(solve_times.begin(), solve_times.end());
   s.cycle_time_median_us = percentile(cycle_times, 0.5);
   s.iterations_median = percentile(iterations, 0.5);
+  s.personal_zone_time = static_cast<double>(in_personal_zone) * scenario.robot.sampling_period;
   return s;
 }
 

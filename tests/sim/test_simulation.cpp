@@ -247,6 +247,22 @@ TEST(Simulation, ColdAndWarmStartsWalkTheSameWay) {
   }
 }
 
+// personal_zone_time on planted records: T for each cycle before end_time with a person strictly
+// nearer than 1.2 m (1.1 and 1.19 count; 1.2, +inf and the failure's own row at end_time do not).
+TEST(Summarize, PersonalZoneTimeCountsTheCyclesWithSomeoneNearerThanOnePointTwoMetres) {
+  std::vector<CycleRecord> records;
+  for (const double d : {2.0, 1.1, 1.19, 1.2, kInfinity, 0.5}) {
+    CycleRecord& r = records.emplace_back();
+    r.t = 0.1 * static_cast<double>(records.size() - 1);
+    r.min_distance = d;
+  }
+  const Scenario scenario;
+  const RunSummary s = summarize(records, scenario, Outcome::kCollision, records.back().t, 0);
+  EXPECT_DOUBLE_EQ(s.personal_zone_time, 2 * scenario.robot.sampling_period);
+  EXPECT_DOUBLE_EQ(summarize(records, scenario, Outcome::kSuccess, 0.6, 0).personal_zone_time,
+                   3 * scenario.robot.sampling_period);
+}
+
 TEST(RunOutput, WritesTraceAndSummaryAtomically) {
   const Scenario s = scenario_with({}, 1.0);
   Simulation sim(s);

@@ -71,6 +71,9 @@ enum class FieldKind : std::uint8_t { kResult, kTiming };
   X(solver_not_solved, Index, "", kResult, "solves whose status was not solved")                                      \
   X(iterations_median, double, "", kResult, "median of the solver iterations per cycle that solved")                  \
   X(iterations_max, Index, "", kResult, "the largest number of solver iterations in a cycle that solved")             \
+  X(personal_zone_time, double, "s", kResult,                                                                          \
+    "time during which some person's true position is within 1.2 m of the robot's CoM (Hall's personal zone): T "     \
+    "times the cycles before end_time whose state has a person nearer than 1.2 m")                                     \
   X(solve_time_median_us, double, "µs", kTiming, "median solver time per cycle that solved (not deterministic)")      \
   X(solve_time_p95_us, double, "µs", kTiming, "its 95th percentile (not deterministic)")                              \
   X(solve_time_max_us, double, "µs", kTiming, "its maximum (not deterministic)")                                      \
