@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   crowdwalk::app::add_sweep_command(app);
   crowdwalk::app::add_merge_command(app);
   crowdwalk::app::add_report_command(app);
+  crowdwalk::app::add_columns_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

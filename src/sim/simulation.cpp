@@ -126,13 +126,16 @@ RunResult Simulation::run(const CycleObserver& observer) {
     s.max_cop_violation = std::max(s.max_cop_violation, end_check->cop_violation);
     s.max_leg_excess = std::max(s.max_leg_excess, end_check->leg_excess);
   }
-  s.failure_type = last.failure;
-  s.collided_person = last.collided_person;
+  s.failure_type = std::string(to_string(last.failure));
+  if (last.failure == FailureType::kCollision) {
+    s.collided_person = last.collided_person;
+    s.collision_distance = last.min_distance;
+  }
   s.collision_robot_velocity = last.collision_robot_velocity;
   s.collision_person_velocity = last.collision_person_velocity;
-  if (last.failure == FailureType::kCollision) s.collision_distance = last.min_distance;
-  s.min_distance = recorder.min_distance();
-  s.final_com = loop.plant().state().com_position();
+  if (std::isfinite(recorder.min_distance())) s.min_distance = recorder.min_distance();
+  s.final_com_x = loop.plant().state().com_position().x();
+  s.final_com_y = loop.plant().state().com_position().y();
   if (is_failure(outcome)) {
     s.failure_time = end_time;
     // The alarms standing before the failure: the records before the failure's own row (which
@@ -170,7 +173,10 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
   std::vector<double> solve_times, cycle_times, iterations;
   Index averaged = 0;
   Vector2 velocity_sum = Vector2::Zero();
+  constexpr double kPersonalZone = 1.2;  // [m], Hall's personal distance (its far phase ends at 1.2 m)
+  Index in_personal_zone = 0;
   for (const CycleRecord& r : records) {
+    if (r.t < end_time - 1e-9 && r.min_distance < kPersonalZone) ++in_personal_zone;
     s.max_cop_violation = std::max(s.max_cop_violation, r.cop_violation);
     s.max_leg_excess = std::max(s.max_leg_excess, r.leg_excess);
     if (r.t >= scenario.simulation.velocity_average_start - 1e-9) {
@@ -189,12 +195,17 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
     iterations.push_back(static_cast<double>(r.iterations));
     s.iterations_max = std::max(s.iterations_max, r.iterations);
   }
-  if (averaged > 0) s.mean_velocity = velocity_sum / static_cast<double>(averaged);
+  if (averaged > 0) {
+    const Vector2 mean_velocity = velocity_sum / static_cast<double>(averaged);
+    s.mean_velocity_x = mean_velocity.x();
+    s.mean_velocity_y = mean_velocity.y();
+  }
   s.solve_time_median_us = percentile(solve_times, 0.5);
   s.solve_time_p95_us = percentile(solve_times, 0.95);
   s.solve_time_max_us = solve_times.empty() ? 0.0 : *std::max_element(solve_times.begin(), solve_times.end());
   s.cycle_time_median_us = percentile(cycle_times, 0.5);
   s.iterations_median = percentile(iterations, 0.5);
+  s.personal_zone_time = static_cast<double>(in_personal_zone) * scenario.robot.sampling_period;
   return s;
 }
 
