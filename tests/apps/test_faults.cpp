@@ -136,8 +136,8 @@ TEST_F(Faults, NoMeanVelocityBeforeTheAveragingWindow) {
             0);
   std::ifstream in(dir_ / "out" / "summary.json");
   const auto summary = nlohmann::json::parse(in);
-  EXPECT_TRUE(summary.at("mean_velocity").at("x").is_null()) << summary.at("mean_velocity");
-  EXPECT_TRUE(summary.at("mean_velocity").at("y").is_null()) << summary.at("mean_velocity");
+  EXPECT_TRUE(summary.at("mean_velocity_x").is_null()) << summary.dump();
+  EXPECT_TRUE(summary.at("mean_velocity_y").is_null()) << summary.dump();
 }
 
 TEST_F(Faults, NegativeSeedIsRefused) {

@@ -59,6 +59,8 @@ struct PairedComparison {
 /// Every pair of strategies (in grid order, A before B) in every context where both ran.
 [[nodiscard]] std::vector<PairedComparison> compare_strategies(const std::vector<RunRow>& rows);
 
+/// The cells.csv column names, in order.
+[[nodiscard]] std::vector<std::string> cells_columns();
 /// cells.csv: the settings of the cell, then runs, counts, each rate with lower/upper bounds,
 /// the medians and R_min (doc/runs-columns.md).
 [[nodiscard]] std::string cells_csv_text(const std::vector<CellStats>& cells);
@@ -69,7 +71,14 @@ struct PairedComparison {
 /// the crowd columns excluded).
 [[nodiscard]] std::vector<std::string> varying_settings(const std::vector<RunRow>& rows);
 
-/// The report's Markdown: sweep, fixed and varying settings, the cell table, the Fig. 4 and
+/// "" for a sweep of the simulation (manifest runner "sim"); otherwise the mark that every heading
+/// and plot of its report carries ("NOT A SIMULATION (runner 'fake')", "RUNNER NOT RECORDED").
+[[nodiscard]] std::string runner_mark(const Manifest& manifest);
+/// Throws crowdwalk::InvalidInput "<dir>: expected a sweep of the simulation (…), got runner 'fake'
+/// …: refused; --allow-fake …" unless the manifest's runner is "sim" or `allow_fake`.
+void check_reportable(const Manifest& manifest, const std::string& dir, bool allow_fake);
+
+/// The report's Markdown (one function per section): sweep, fixed and varying settings, the cell table, the Fig. 4 and
 /// Tables IV–V analogues, paired comparisons, false alarms, anticipation times, d0, solver
 /// times; `plots` are image files (relative to the report folder) to show.
 [[nodiscard]] std::string report_markdown(const Manifest& manifest, const std::vector<RunRow>& rows,
