@@ -565,7 +565,7 @@ IpmResult solve_level_qp(const LevelQp& qp, const IpmSettings& settings) {
   Vector glo = qp.glo - qp.G * x0, ghi = qp.ghi - qp.G * x0;
   Vector flo = qp.flo - qp.F * x0, fhi = qp.fhi - qp.F * x0;
   Matrix stacked(nb + p + q, Z.cols());
-  stacked << Bz, Gz, Fz;
+  if (Z.cols() > 0) stacked << Bz, Gz, Fz;  // (with no column, the blocks would offset null data)
   double max_row = 0.0;
   for (const Matrix* M : {&qp.B, &qp.G, &qp.F}) {
     if (M->rows() > 0) max_row = std::max(max_row, M->rowwise().norm().maxCoeff());
