@@ -19,7 +19,7 @@ message(STATUS "crowdwalk Python module: ${Python3_EXECUTABLE} (Python ${Python3
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/crowdwalk)
 pybind11_add_module(crowdwalk_python
-  src/module.cpp src/bind_lexls.cpp)
+  src/module.cpp src/bind_lexls.cpp src/bind_sim.cpp src/bind_env.cpp src/tables.cpp)
 target_link_libraries(crowdwalk_python PRIVATE crowdwalk::eval crowdwalk_warnings)
 set_target_properties(crowdwalk_python PROPERTIES OUTPUT_NAME _crowdwalk LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 

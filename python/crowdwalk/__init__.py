@@ -2,15 +2,21 @@
 environment and sweeps (doc/python.md). Arrays in and out are numpy arrays."""
 
 from ._crowdwalk import (  # noqa: F401  (the public names of the extension)
+    PERSON_FIELDS,
+    ROBOT_FIELDS,
     Error,
     Hierarchy,
     LexlsProblem,
     Result,
+    Scenario,
     Solver,
     __version__,
     read_lexls,
 )
 from ._crowdwalk import write_lexls as _write_lexls
+from .env import Env  # noqa: F401
+from .runs import Run, run  # noqa: F401
+from .sweeps import Sweep, read_sweep, sweep  # noqa: F401
 
 
 def solve(problem, settings=None, x0=None, working_set=None):

@@ -11,4 +11,6 @@ PYBIND11_MODULE(_crowdwalk, m) {
   pybind11::register_exception<crowdwalk::InvalidInput>(m, "Error", PyExc_ValueError);
   m.attr("__version__") = crowdwalk::eval::program_version();
   crowdwalk::python::bind_lexls(m);
+  crowdwalk::python::bind_sim(m);
+  crowdwalk::python::bind_env(m);
 }

@@ -51,7 +51,7 @@ void RunRecorder::observed(const ClosedLoop& loop) {
   r.foot = plant.support_centre();
   r.support = state.gait.support;
   r.mode = plant.mode();
-  r.reference_velocity = reference_->at(t);
+  r.reference_velocity = reference_->at(t);  // the schedule's; decided() sets the one the step was given
   r.min_distance = check.min_distance;
   r.cop_violation = check.cop_violation;
   r.leg_excess = check.leg_excess;
@@ -77,10 +77,11 @@ void RunRecorder::observed(const ClosedLoop& loop) {
   }
 }
 
-void RunRecorder::decided(const ClosedLoop& loop, const strategies::CycleInput& /*input*/,
+void RunRecorder::decided(const ClosedLoop& loop, const strategies::CycleInput& input,
                           const strategies::Decision& d) {
   const Index k = loop.sample();
   CycleRecord& r = out_->records.back();
+  r.reference_velocity = input.reference_velocity;  // what the step was given (the schedule's, or a driver's)
   r.command = d.command;
   r.alarm = d.alarm;
   r.following_stored_plan = d.following_stored_plan;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "crowdwalk/core/random.hpp"
@@ -98,20 +100,66 @@ Simulation::Simulation(Scenario scenario, crowd::Crowd crowd)
   crowd_model_ = crowd_model_of(scenario_, crowd_);
 }
 
+struct Simulation::Episode {
+  Episode(const Simulation& sim, const CycleObserver& hierarchy_observer)
+      : observer(hierarchy_observer),
+        cycles(sim.scenario_.simulation.num_cycles(sim.scenario_.robot)),
+        // The strategy's planning margin d0 (eq. 9) draws the people's radius d0 + ‖m̃‖.
+        recorder(cycles, sim.reference_, sim.scenario_.strategy.min_separation, result, &observer),
+        loop(sim.scenario_.robot, *sim.strategy_, *sim.crowd_model_, sim.scenario_.perception,
+             failure_settings(sim.scenario_)) {
+    result.people.reserve(static_cast<std::size_t>(cycles) * sim.crowd_model_->people().size());
+    loop.add_observer(recorder);
+    loop.reset(walking::initial_state(sim.scenario_.robot, sim.scenario_.simulation.first_support),
+               derive_seed(sim.scenario_.simulation.seed, kPerceptionStream));
+  }
+  CycleObserver observer;
+  Index cycles;
+  RunResult result;
+  RunRecorder recorder;
+  ClosedLoop loop;
+};
+
 Simulation::~Simulation() = default;
 
 RunResult Simulation::run(const CycleObserver& observer) {
+  start(observer);
+  while (!finished()) step(reference_.at(episode_->loop.time()));
+  return finish();
+}
+
+void Simulation::start(const CycleObserver& observer) {
+  episode_.reset();
+  episode_ = std::make_unique<Episode>(*this, observer);
+}
+
+Simulation::Episode& Simulation::episode(const char* caller) const {
+  if (episode_ == nullptr) throw std::logic_error(std::string("Simulation::") + caller + ": no run in progress (call start)");
+  return *episode_;
+}
+
+bool Simulation::finished() const {
+  const Episode& e = episode("finished");
+  return e.loop.failed() || e.loop.sample() >= e.cycles;
+}
+
+const ClosedLoop& Simulation::loop() const { return episode("loop").loop; }
+
+const RunResult& Simulation::recorded() const { return episode("recorded").result; }
+
+void Simulation::step(const Vector2& reference_velocity) {
+  if (finished()) throw std::logic_error("Simulation::step: the run is over (failed or at its duration)");
+  episode_->loop.step(reference_velocity);
+}
+
+RunResult Simulation::finish() {
+  if (!finished()) throw std::logic_error("Simulation::finish: the run is not over (step until finished())");
+  const std::unique_ptr<Episode> episode = std::move(episode_);
+  const Index cycles = episode->cycles;
+  const ClosedLoop& loop = episode->loop;
+  const RunRecorder& recorder = episode->recorder;
+  RunResult result = std::move(episode->result);
   const SimulationSettings& settings = scenario_.simulation;
-  const Index cycles = settings.num_cycles(scenario_.robot);
-  RunResult result;
-  result.people.reserve(static_cast<std::size_t>(cycles) * crowd_model_->people().size());
-  // The strategy's planning margin d0 (eq. 9) draws the people's radius d0 + ‖m̃‖.
-  RunRecorder recorder(cycles, reference_, scenario_.strategy.min_separation, result, &observer);
-  ClosedLoop loop(scenario_.robot, *strategy_, *crowd_model_, scenario_.perception, failure_settings(scenario_));
-  loop.add_observer(recorder);
-  loop.reset(walking::initial_state(scenario_.robot, settings.first_support),
-             derive_seed(settings.seed, kPerceptionStream));
-  while (!loop.failed() && loop.sample() < cycles) loop.step(reference_.at(loop.time()));
 
   // A failure at t < duration ends the run there (its row is the last of the trace); the state at
   // the end of the run is checked too (not a row: a failure there keeps end_time = duration).

@@ -12,7 +12,8 @@ namespace crowdwalk::sim {
 class RunRecorder final : public StepObserver {
  public:
   /// Rows for the samples k < `cycles` into `out` (records, people, plan, footsteps; not the
-  /// summary). `reference`: ċ_ref(t_k) of each row. `planning_margin`: the d0 of eq. (9) in the
+  /// summary). `reference`: ċ_ref(t_k) of a row without a decision (the failure's); a decided row
+  /// records the reference velocity its step was given. `planning_margin`: the d0 of eq. (9) in the
   /// people's drawn radius d0 + ‖m̃‖. `hierarchy`, when set, is called after each solve.
   RunRecorder(Index cycles, const ReferenceSchedule& reference, double planning_margin, RunResult& out,
               const CycleObserver* hierarchy = nullptr);

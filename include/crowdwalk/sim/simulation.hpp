@@ -20,6 +20,8 @@
 
 namespace crowdwalk::sim {
 
+class ClosedLoop;
+
 /// One control cycle: the state at t = k·T (before this cycle's jerk is applied) and the solve.
 struct CycleRecord {
   double t = 0.0;
@@ -147,6 +149,31 @@ class Simulation {
   /// Random(derive_seed(simulation.seed, kPerceptionStream)); ċ_ref(t_k) from the schedule.
   [[nodiscard]] RunResult run(const CycleObserver& observer = {});
 
+  // The same run step by step, for a driver that sets the reference velocity of each cycle
+  // (Python's crowdwalk.Env, an external planner): run() is start(), then step(ċ_ref(t_k) from
+  // the schedule) until finished(), then finish(), so that a driver that feeds the schedule's
+  // values gets run()'s result bit for bit (timings aside).
+  /// Begins a run at t_0 as run() does (discarding one in progress): the observation at t_0 is
+  /// loop()'s. `observer` is copied.
+  void start(const CycleObserver& observer = {});
+  /// One control cycle from t_k with ċ_ref(t_k) = `reference_velocity` [m/s], recorded as the
+  /// trace's ref_vx, ref_vy. std::logic_error when no run is in progress or it is finished().
+  void step(const Vector2& reference_velocity);
+  /// A run is in progress (start() was called, finish() not yet).
+  [[nodiscard]] bool started() const { return episode_ != nullptr; }
+  /// The run in progress has failed or reached the duration (std::logic_error when none is).
+  [[nodiscard]] bool finished() const;
+  /// The loop of the run in progress: the observation at t_k (plant, perceived people, check).
+  [[nodiscard]] const ClosedLoop& loop() const;
+  /// What the run in progress has recorded so far (rows up to t_k, people, plan, footsteps; no
+  /// summary): the decided row of the last step is records[loop().sample() - 1].
+  [[nodiscard]] const RunResult& recorded() const;
+  /// Summarizes the finished run as run() does and ends it (std::logic_error when it is not
+  /// finished()).
+  [[nodiscard]] RunResult finish();
+  /// ċ_ref(t) of the scenario.
+  [[nodiscard]] const ReferenceSchedule& reference() const { return reference_; }
+
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
   [[nodiscard]] const crowd::Crowd& crowd() const { return crowd_; }
   /// How the people move (scenario crowd.model): advanced once per cycle, the robot as a disc of
@@ -163,6 +190,9 @@ class Simulation {
   std::unique_ptr<crowd::CrowdModel> crowd_model_;
   ReferenceSchedule reference_;
   std::unique_ptr<strategies::Strategy> strategy_;
+  struct Episode;  // the loop, its recorder and the records of the run in progress
+  std::unique_ptr<Episode> episode_;
+  [[nodiscard]] Episode& episode(const char* caller) const;
 };
 
 /// Anticipation time (formulation §6): failure_time − the time of the first cycle of the run of
