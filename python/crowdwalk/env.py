@@ -25,7 +25,8 @@ class Env:
     reward: -1.0 on the step that ends in a failure (collision or fall), else 0.0 (shape your own
     from obs and info). terminated: the run failed; truncated: it reached the scenario's duration.
     info: t, sample, outcome, failure_type, min_distance (true, robot-person) and, after a step,
-    the decision of the cycle: command, alarm, solved, status, level_satisfied, cycle_time_us."""
+    the decision of the cycle: command, alarm, solved, status, level_satisfied, cycle_time_us
+    (build + solve) and step_time_us (the wall time of the whole C++ cycle)."""
 
     metadata = {"render_modes": []}
     render_mode = None
