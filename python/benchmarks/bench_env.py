@@ -2,9 +2,12 @@
 """The overhead of one crowdwalk.Env.step over the C++ control cycle it runs (doc/python.md).
 
 Both run the same scenario in one process, alternating (C++ run, Env run, C++ run, ...) so that
-the machine's load falls on both alike: the C++ side times each sim::Simulation::step inside C++
-(crowdwalk._cycle_times); the Python side times each env.step(action) call from Python, the
-action being the scenario's own reference (precomputed, so that no policy is timed).
+the machine's load falls on both alike. The C++ side times each sim::Simulation::step inside C++
+(crowdwalk._crowdwalk._CycleTimer: one Simulation kept from run to run, as the Env keeps its
+own); the Python side times each env.step(action) call from Python, the action being the
+scenario's own reference (precomputed, so that no policy is timed), and reads the wall time of
+the C++ cycle inside that same call (info["step_time_us"]): their difference is the overhead,
+measured on the same cycle.
 
     PYTHONPATH=build/python /usr/bin/python3 python/benchmarks/bench_env.py [--repeats 20]
 """
@@ -51,10 +54,11 @@ def main():
     for name, path, strategy, seed in CASES:
         scenario = crowdwalk.Scenario.load(f"{args.root}/{path}").with_overrides(strategy=strategy, seed=seed)
         env = crowdwalk.Env(scenario)
+        timer = crowdwalk._crowdwalk._CycleTimer(scenario)
         actions = [np.array(scenario.reference_velocity(k * scenario.sampling_period)) for k in range(scenario.num_cycles)]
         cxx, py, paired = [], [], []
         for _ in range(args.repeats):
-            c = crowdwalk._crowdwalk._cycle_times(scenario)
+            c = timer.run()
             p, inside = env_step_times(env, actions)
             assert len(c) == len(p), (len(c), len(p))
             cxx.extend(c)

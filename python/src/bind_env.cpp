@@ -199,13 +199,12 @@ void bind_env(py::module_& m) {
   m.attr("PERSON_FIELDS") = names(kPersonFields, kPersonSize);
 
   // The C++ cycle alone, for the Env.step benchmark (python/benchmarks/bench_env.py): the same
-  // run as Env fed the schedule, each Simulation::step timed [µs].
-  m.def(
-      "_cycle_times",
-      [](const sim::Scenario& scenario) {
-        sim::Simulation simulation(scenario);
+  // run as Env fed the schedule, on one Simulation kept from run to run as an Env keeps its own,
+  // each Simulation::step timed [µs].
+  py::class_<sim::Simulation>(m, "_CycleTimer")
+      .def(py::init<sim::Scenario>(), py::arg("scenario"))
+      .def("run", [](sim::Simulation& simulation) {
         std::vector<double> times;
-        times.reserve(static_cast<std::size_t>(scenario.simulation.num_cycles(scenario.robot)));
         {
           py::gil_scoped_release release;
           simulation.start();
@@ -218,8 +217,7 @@ void bind_env(py::module_& m) {
           (void)simulation.finish();
         }
         return py::array_t<double>(static_cast<py::ssize_t>(times.size()), times.data());
-      },
-      py::arg("scenario"));
+      });
 }
 
 }  // namespace crowdwalk::python
