@@ -1,5 +1,5 @@
 """crowdwalk.Env: fed the scenario's own reference velocity it reproduces `crowdwalk run`
-exactly (every file, timings aside); its observation is the loop's state (checked against the
+exactly (every file, timings aside; stored, generated, reactive and replayed crowds, a fall); its observation is the loop's state (checked against the
 trace and people.csv of the same run); a policy's action is the reference the trace records;
 Gymnasium's return values; bad actions raise crowdwalk.Error."""
 
@@ -28,6 +28,8 @@ def drive(env, policy, seed=None):
     ("scenarios/crowd-demo.yaml", "emergency-stop", 1),
     ("scenarios/crowd-demo.yaml", "relaxed-all", 5),
     ("scenarios/paper-table3.yaml", "deferrable-stop", 3),
+    ("scenarios/library/group.yaml", None, 2),           # a reactive crowd (ORCA) that sees the robot
+    ("scenarios/library/zara01-window.yaml", None, 1),   # a UCY replay; the run ends in a fall
 ])
 def test_env_fed_the_schedule_reproduces_crowdwalk_run(tmp_path, path, strategy, seed):
     env = crowdwalk.Env(REPO / path, seed=seed, strategy=strategy)

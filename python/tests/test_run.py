@@ -1,7 +1,8 @@
 """A scenario from Python (Scenario.load / from_dict, crowdwalk.run) is the CLI's: the same
 validation and messages, and the same run (summary.json, trace.csv, people.csv, plan.csv,
-footsteps.csv) as `crowdwalk run`, on runs alone, through stored and generated crowds, with each
-kind of strategy, and on a run that ends in a collision."""
+footsteps.csv) as `crowdwalk run`, on runs alone, through stored and generated crowds, a
+reactive crowd (ORCA) and a UCY replay, with each kind of strategy, and on runs that end in a
+collision and in a fall."""
 
 import json
 
@@ -16,6 +17,8 @@ CASES = [
     ("scenarios/crowd-demo.yaml", "emergency-stop", 1),
     ("scenarios/crowd-demo.yaml", "relaxed-collisions", 2),
     ("scenarios/paper-table3.yaml", "deferrable-stop", 3),
+    ("scenarios/library/group.yaml", None, 2),           # a reactive crowd (ORCA) that sees the robot
+    ("scenarios/library/zara01-window.yaml", None, 1),   # a UCY replay; the run ends in a fall
 ]
 
 
