@@ -89,8 +89,8 @@ def expect_columns_equal_file(columns, path):
         assert len(got) == len(cells), name
         if got.dtype == np.float64:
             want = np.array([float(c) if c != "" else np.nan for c in cells])
-            assert np.array_equal(got.view(np.uint64), want.view(np.uint64)) or \
-                np.array_equal(got, want, equal_nan=True), name
-            assert np.array_equal(got, want, equal_nan=True), name
+            missing = np.isnan(want)
+            assert np.array_equal(np.isnan(got), missing), name
+            assert np.array_equal(got[~missing].view(np.uint64), want[~missing].view(np.uint64)), name  # bit for bit
         else:
             assert list(got) == cells, name
