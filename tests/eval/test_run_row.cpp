@@ -2,6 +2,7 @@
 // consistency, and the alarm summary (first alarm, anticipation time, false alarm).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 
 #include "crowdwalk/core/error.hpp"
@@ -56,7 +57,7 @@ RunRow collision_row() {
 
 TEST(RunRow, HeaderListsEveryColumnOnce) {
   const auto& c = run_columns();
-  ASSERT_EQ(c.size(), 2u + 16u + 29u);
+  ASSERT_EQ(c.size(), 2u + 16u + sim::RunMetrics::fields().size());
   EXPECT_EQ(c[0], "run_index");
   EXPECT_EQ(c[2], "strategy");
   EXPECT_EQ(c[9], "error_model");
@@ -74,10 +75,19 @@ TEST(RunRow, HeaderListsEveryColumnOnce) {
 TEST(RunRow, TextRoundTripIsExact) {
   const RunRow row = collision_row();
   const std::string line = format_run_row(row);
-  EXPECT_EQ(line, std::to_string(12) + "," + row.run_id +
-                      ",relaxed-collisions,1.8,inf,0.5,16,0.15,0.1,exact,0.5,0.5,constant-velocity,1,3,18446744073709551615,42,20,collision,collision,"
-                      "7.3,5.5,0.30000000000000004,0,18,-0.04,0.48,11,0.4985,0.4985,7.3,3.1,-0.25,0.42,0.01,1e-09,0,73,60,9,1,4.5,"
-                      "17,812.25,1500,2200.5,900.5");
+  // The settings and the fields up to iterations_max, exactly; the fields declared after it are
+  // at their defaults (0 or empty) and the four timing columns end the line.
+  const std::string head = std::to_string(12) + "," + row.run_id +
+                           ",relaxed-collisions,1.8,inf,0.5,16,0.15,0.1,exact,0.5,0.5,constant-velocity,1,3,18446744073709551615,42,20,collision,collision,"
+                           "7.3,5.5,0.30000000000000004,0,18,-0.04,0.48,11,0.4985,0.4985,7.3,3.1,-0.25,0.42,0.01,1e-09,0,73,60,9,1,4.5,"
+                           "17,";
+  const std::string tail = "812.25,1500,2200.5,900.5";
+  ASSERT_GE(line.size(), head.size() + tail.size());
+  EXPECT_EQ(line.substr(0, head.size()), head);
+  EXPECT_EQ(line.substr(line.size() - tail.size()), tail);
+  std::string between = line.substr(head.size(), line.size() - head.size() - tail.size());  // "0,,0,…"
+  for (const char ch : std::string("0,")) between.erase(std::remove(between.begin(), between.end(), ch), between.end());
+  EXPECT_EQ(between, "") << "the fields after iterations_max are 0 or empty: " << line;
   EXPECT_EQ(parse_run_row(line, "runs.csv", 2), row);
   EXPECT_EQ(parse_run_row(line + "\r", "runs.csv", 2), row);
   // A success: the optional columns are empty.
@@ -100,7 +110,8 @@ TEST(RunRow, RefusalsNameTheColumn) {
     }
     return std::string("(no error)");
   };
-  EXPECT_EQ(error_of("1,2,3"), "runs.csv:5: expected 47 comma-separated fields (the runs.csv columns), got 3");
+  EXPECT_EQ(error_of("1,2,3"), "runs.csv:5: expected " + std::to_string(run_columns().size()) +
+                                " comma-separated fields (the runs.csv columns), got 3");
   std::string bad_outcome = line;
   bad_outcome.replace(bad_outcome.find(",collision,collision,"), 10, ",crash");
   EXPECT_EQ(error_of(bad_outcome), "runs.csv:5: outcome: expected success, collision or fall, got 'crash'");

@@ -22,6 +22,8 @@ enum class Outcome : std::uint8_t {
 };
 /// "success", "collision", "fall".
 [[nodiscard]] std::string_view to_string(Outcome outcome);
+/// The inverse of to_string; nullopt for any other text.
+[[nodiscard]] std::optional<Outcome> outcome_from_string(std::string_view text);
 [[nodiscard]] inline bool is_failure(Outcome outcome) { return outcome != Outcome::kSuccess; }
 
 /// What failed: "" (success), "collision", or a fall: "infeasible_cop" (the applied CoP left the
