@@ -4,6 +4,8 @@ environment and sweeps (doc/python.md). Arrays in and out are numpy arrays."""
 from ._crowdwalk import (  # noqa: F401  (the public names of the extension)
     PERSON_FIELDS,
     ROBOT_FIELDS,
+    RUN_FIELDS,
+    TRACE_COLUMNS,
     Error,
     Hierarchy,
     LexlsProblem,

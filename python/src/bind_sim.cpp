@@ -17,6 +17,7 @@
 #include "crowdwalk/eval/manifest.hpp"
 #include "crowdwalk/eval/sim_runner.hpp"
 #include "crowdwalk/eval/sweep.hpp"
+#include "crowdwalk/sim/run_metrics.hpp"
 #include "crowdwalk/sim/run_output.hpp"
 #include "crowdwalk/sim/scenario.hpp"
 #include "crowdwalk/sim/simulation.hpp"
@@ -67,6 +68,23 @@ py::dict RunData::table(const std::string& name) const {
 
 namespace {
 
+// The declarations of a result's fields (sim/run_metrics.hpp, sim/run_output.hpp) as a tuple of dicts.
+py::tuple declarations(const std::vector<sim::FieldInfo>& fields) {
+  py::tuple out(fields.size());
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const sim::FieldInfo& f = fields[i];
+    py::dict d;
+    d["name"] = f.name;
+    d["type"] = f.type;
+    d["unit"] = f.unit;
+    d["kind"] = f.kind == sim::FieldKind::kTiming ? "timing" : "result";
+    d["optional"] = f.optional;
+    d["meaning"] = f.meaning;
+    out[i] = d;
+  }
+  return out;
+}
+
 std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path.string() + ": cannot read");
@@ -78,6 +96,10 @@ std::string read_text(const std::filesystem::path& path) {
 }  // namespace
 
 void bind_sim(py::module_& m) {
+  // What each result field is: the summary's declared fields (also the runs.csv columns) and the
+  // trace's columns; kind "timing" marks those that measure the machine (not reproducible).
+  m.attr("RUN_FIELDS") = declarations(sim::RunMetrics::fields());
+  m.attr("TRACE_COLUMNS") = declarations(sim::trace_columns());
   py::class_<sim::Scenario>(m, "Scenario", "A scenario: robot, controller, simulation, crowd, perception, strategy "
                                            "(doc/scenario-format.md).")
       .def_static("load", &sim::load_scenario, py::arg("path"),

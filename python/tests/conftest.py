@@ -32,9 +32,12 @@ def repo():
     return REPO
 
 
-# Wall-clock timings: the only fields of a run that differ from one run of it to the next.
-TIMING_COLUMNS = {"solve_time_us", "build_time_us"}
-TIMING_SUMMARY_KEYS = {"solve_time_us", "cycle_time_us"}
+import crowdwalk  # noqa: E402
+
+# Wall-clock timings, the only fields of a run that differ from one run of it to the next, as the
+# declarations mark them (sim/run_metrics.hpp, sim/run_output.hpp).
+TIMING_COLUMNS = {f["name"] for f in crowdwalk.TRACE_COLUMNS if f["kind"] == "timing"}
+TIMING_SUMMARY_KEYS = {f["name"] for f in crowdwalk.RUN_FIELDS if f["kind"] == "timing"}
 
 
 def cli_run(scenario_path, out, *args):

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import crowdwalk
-from conftest import REPO, cli_run, expect_columns_equal_file, expect_same_run_files, run_program, tool
+from conftest import REPO, TIMING_SUMMARY_KEYS, cli_run, expect_columns_equal_file, expect_same_run_files, run_program, tool
 
 CASES = [
     ("scenarios/walk-alone.yaml", None, None),
@@ -41,8 +41,8 @@ def test_run_equals_the_cli(tmp_path, path, strategy, seed):
     # the summary dict and the tables in memory are the files' content
     summary = json.loads((theirs / "summary.json").read_text())
     summary.pop("rows")
-    for key in ("solve_time_us", "cycle_time_us"):
-        assert set(run.summary.pop(key)) == set(summary.pop(key))
+    for key in TIMING_SUMMARY_KEYS:
+        assert isinstance(run.summary.pop(key), float) and isinstance(summary.pop(key), float)
     assert run.summary == summary
     for name in ("trace", "plan", "footsteps") + (("people",) if (theirs / "people.csv").exists() else ()):
         expect_columns_equal_file(run.table(name), theirs / f"{name}.csv")

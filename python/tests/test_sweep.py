@@ -8,13 +8,13 @@ import numpy as np
 import pytest
 
 import crowdwalk
-from conftest import REPO, TIMING_COLUMNS, expect_columns_equal_file, read_csv_text, run_program, tool
+from conftest import REPO, TIMING_SUMMARY_KEYS, expect_columns_equal_file, read_csv_text, run_program, tool
 
 SMOKE = REPO / "scenarios/smoke-sweep.yaml"
 
 
 def timing(name):
-    return name in TIMING_COLUMNS or name.endswith("_us")
+    return name in TIMING_SUMMARY_KEYS  # the declared timing fields are runs.csv columns too
 
 
 @pytest.fixture(scope="module")

@@ -19,8 +19,10 @@ namespace {
 // Every output of a run as text, the wall-clock timings zeroed (they are not part of the run).
 std::string outputs(const Scenario& s, RunResult r) {
   for (CycleRecord& c : r.records) c.solve_time_us = c.build_time_us = 0.0;
-  r.summary.solve_time_median_us = r.summary.solve_time_p95_us = r.summary.solve_time_max_us = 0.0;
-  r.summary.cycle_time_median_us = 0.0;
+  std::size_t i = 0;  // the timing fields of the declarations (sim/run_metrics.hpp)
+  r.summary.visit([&](const char*, auto& field) {
+    if (RunMetrics::fields()[i++].kind == FieldKind::kTiming) field = {};
+  });
   std::ostringstream out;
   write_trace_csv(out, r.records);
   write_people_csv(out, r.people, s.robot.sampling_period);
@@ -73,11 +75,11 @@ TEST(StepByStep, TheTraceRecordsTheReferenceTheStepWasGiven) {
   const RunResult r = sim.finish();
   ASSERT_EQ(r.summary.outcome, Outcome::kSuccess);
   for (const CycleRecord& c : r.records) EXPECT_EQ(c.reference_velocity, commanded) << c.t;
-  ASSERT_TRUE(r.summary.mean_velocity.has_value());
+  ASSERT_TRUE(r.summary.mean_velocity_x.has_value() && r.summary.mean_velocity_y.has_value());
   // It walks as commanded, not as the schedule says: forward at 0.3 m/s, and to the left (sideways
   // as fast as the feet allow, which is less than 0.2 m/s: test_simulation.cpp).
-  EXPECT_NEAR(r.summary.mean_velocity->x(), commanded.x(), 0.05);
-  EXPECT_GT(r.summary.mean_velocity->y(), 0.05);
+  EXPECT_NEAR(*r.summary.mean_velocity_x, commanded.x(), 0.05);
+  EXPECT_GT(*r.summary.mean_velocity_y, 0.05);
 }
 
 TEST(StepByStep, AStartRestartsAndMisuseIsALogicError) {
