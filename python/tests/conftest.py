@@ -34,6 +34,17 @@ def repo():
 
 import crowdwalk  # noqa: E402
 
+# The runs compared with `crowdwalk run` (test_run.py, test_env.py): (scenario, --strategy, --seed).
+RUN_CASES = [
+    ("scenarios/walk-alone.yaml", None, None),
+    ("scenarios/crowd-demo.yaml", "emergency-stop", 1),
+    ("scenarios/crowd-demo.yaml", "relaxed-collisions", 2),
+    ("scenarios/crowd-demo.yaml", "relaxed-all", 5),
+    ("scenarios/paper-table3.yaml", "deferrable-stop", 3),  # a generated crowd
+    ("scenarios/library/group.yaml", None, 2),               # a reactive crowd (ORCA) that sees the robot
+    ("scenarios/library/zara01-window.yaml", None, 1),       # a UCY replay; the run ends in a fall
+]
+
 # Wall-clock timings, the only fields of a run that differ from one run of it to the next, as the
 # declarations mark them (sim/run_metrics.hpp, sim/run_output.hpp).
 TIMING_COLUMNS = {f["name"] for f in crowdwalk.TRACE_COLUMNS if f["kind"] == "timing"}

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import crowdwalk
-from conftest import REPO, cli_run, expect_same_run_files, read_csv_text
+from conftest import REPO, RUN_CASES, cli_run, expect_same_run_files, read_csv_text
 
 
 def drive(env, policy, seed=None):
@@ -23,14 +23,7 @@ def drive(env, policy, seed=None):
             return first, steps
 
 
-@pytest.mark.parametrize("path, strategy, seed", [
-    ("scenarios/walk-alone.yaml", None, None),
-    ("scenarios/crowd-demo.yaml", "emergency-stop", 1),
-    ("scenarios/crowd-demo.yaml", "relaxed-all", 5),
-    ("scenarios/paper-table3.yaml", "deferrable-stop", 3),
-    ("scenarios/library/group.yaml", None, 2),           # a reactive crowd (ORCA) that sees the robot
-    ("scenarios/library/zara01-window.yaml", None, 1),   # a UCY replay; the run ends in a fall
-])
+@pytest.mark.parametrize("path, strategy, seed", RUN_CASES)
 def test_env_fed_the_schedule_reproduces_crowdwalk_run(tmp_path, path, strategy, seed):
     env = crowdwalk.Env(REPO / path, seed=seed, strategy=strategy)
     (obs0, info0), steps = drive(env, lambda obs: env.reference_velocity(obs["t"]))

@@ -10,16 +10,9 @@ import numpy as np
 import pytest
 
 import crowdwalk
-from conftest import REPO, TIMING_SUMMARY_KEYS, cli_run, expect_columns_equal_file, expect_same_run_files, run_program, tool
+from conftest import REPO, RUN_CASES, TIMING_SUMMARY_KEYS, cli_run, expect_columns_equal_file, expect_same_run_files, run_program, tool
 
-CASES = [
-    ("scenarios/walk-alone.yaml", None, None),
-    ("scenarios/crowd-demo.yaml", "emergency-stop", 1),
-    ("scenarios/crowd-demo.yaml", "relaxed-collisions", 2),
-    ("scenarios/paper-table3.yaml", "deferrable-stop", 3),
-    ("scenarios/library/group.yaml", None, 2),           # a reactive crowd (ORCA) that sees the robot
-    ("scenarios/library/zara01-window.yaml", None, 1),   # a UCY replay; the run ends in a fall
-]
+CASES = RUN_CASES
 
 
 def args_of(strategy, seed):
