@@ -16,6 +16,12 @@
 // perception error) on the first Table III crowd from seed 2016 on whose run the strategy
 // raises an alarm; counters: alarmed cycles in the recording, crowd seed, solves per alarmed
 // cycle.
+//
+// BM_Cycle_*_FirstSupport, BM_Cycle_*_AdaptiveTiming: the same cycle with adaptive step timing
+// (strategy.adaptive_timing: the first foot chosen in double support; and the current period's
+// duration in [0.5, 1.0] s), recorded with that strategy. Each cycle solves one hierarchy per
+// candidate timing; counters: solves (candidates) per cycle, and per solve the solver's time
+// (solve_us_per_solve, lexls::Info) and iterations (iterations_per_solve).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -54,9 +60,17 @@ struct Recording {
   int alarms = 0;          // cycles with the alarm
 };
 
-std::unique_ptr<strategies::Strategy> make(const std::string& name) {
+// Adaptive step timing of the _FirstSupport and _AdaptiveTiming cases (off: the paper's timing).
+enum class Timing { kFixed, kFirstSupport, kAdaptive };
+
+std::unique_ptr<strategies::Strategy> make(const std::string& name, Timing timing = Timing::kFixed) {
   strategies::StrategySettings settings;
   settings.name = name;
+  settings.adaptive_timing.first_support = timing != Timing::kFixed;
+  if (timing == Timing::kAdaptive) {
+    settings.adaptive_timing.min_step_duration = 0.5;
+    settings.adaptive_timing.max_step_duration = 1.0;
+  }
   return strategies::make_strategy(walking::RobotSettings{}, walking::ControllerSettings{}, settings);
 }
 
@@ -80,12 +94,13 @@ class Recorder final : public sim::StepObserver {
 
 // A run of the simulation's closed loop (d0 = 0.5 m, 1 mm tolerance), stopped at a collision or a
 // fall as a run would be.
-Recording record(const std::string& name, std::uint64_t crowd_seed = 2016, double fov_radius = 100.0) {
+Recording record(const std::string& name, std::uint64_t crowd_seed = 2016, double fov_radius = 100.0,
+                 Timing timing = Timing::kFixed) {
   const walking::RobotSettings robot;
   const crowd::Crowd crowd = crowd::generate_crowd(crowd::CrowdSettings{}, crowd_seed);
   crowd::PerceptionSettings perception;
   perception.fov_radius = fov_radius;
-  auto strategy = make(name);
+  auto strategy = make(name, timing);
   crowd::ConstantVelocityModel people(crowd);
   sim::ClosedLoop loop(robot, *strategy, people, perception, sim::FailureSettings{0.5, 1e-3});
   Recording out;
@@ -97,17 +112,18 @@ Recording record(const std::string& name, std::uint64_t crowd_seed = 2016, doubl
   return out;
 }
 
-void control_cycle(benchmark::State& state, const std::string& name) {
-  const Recording recording = record(name);
-  auto strategy = make(name);
+void control_cycle(benchmark::State& state, const std::string& name, Timing timing = Timing::kFixed) {
+  const Recording recording = record(name, 2016, 100.0, timing);
+  auto strategy = make(name, timing);
   std::size_t k = 0;
-  double solves = 0.0, iterations = 0.0;
+  double solves = 0.0, iterations = 0.0, solve_us = 0.0;
   for (auto _ : state) {
     RecordedCycle const& c = recording.cycles[k];
     const strategies::CycleInput input = c.replay();
     const strategies::Decision& d = strategy->decide(input);
     solves += static_cast<double>(d.solves);
     iterations += static_cast<double>(d.iterations);
+    solve_us += d.solve_time_us;
     benchmark::DoNotOptimize(d.jerk);
     if (++k == recording.cycles.size()) {
       state.PauseTiming();
@@ -119,6 +135,10 @@ void control_cycle(benchmark::State& state, const std::string& name) {
   const auto& h = strategy->controller().hierarchy();
   state.counters["solves"] = benchmark::Counter(solves, benchmark::Counter::kAvgIterations);
   state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  if (timing != Timing::kFixed && solves > 0.0) {
+    state.counters["solve_us_per_solve"] = solve_us / solves;
+    state.counters["iterations_per_solve"] = iterations / solves;
+  }
   state.counters["cycles"] = static_cast<double>(recording.cycles.size());
   state.counters["perceived"] = recording.perceived;
   state.counters["rows"] = static_cast<double>(h.num_rows());
@@ -174,6 +194,18 @@ BENCHMARK(BM_Cycle_EmergencyStop)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Cycle_DeferrableStop)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Cycle_RelaxedCollisions)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Cycle_RelaxedAll)->Unit(benchmark::kMicrosecond);
+void BM_Cycle_EmergencyStop_FirstSupport(benchmark::State& s) { control_cycle(s, "emergency-stop", Timing::kFirstSupport); }
+void BM_Cycle_EmergencyStop_AdaptiveTiming(benchmark::State& s) { control_cycle(s, "emergency-stop", Timing::kAdaptive); }
+void BM_Cycle_RelaxedCollisions_FirstSupport(benchmark::State& s) {
+  control_cycle(s, "relaxed-collisions", Timing::kFirstSupport);
+}
+void BM_Cycle_RelaxedCollisions_AdaptiveTiming(benchmark::State& s) {
+  control_cycle(s, "relaxed-collisions", Timing::kAdaptive);
+}
+BENCHMARK(BM_Cycle_EmergencyStop_FirstSupport)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Cycle_EmergencyStop_AdaptiveTiming)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Cycle_RelaxedCollisions_FirstSupport)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Cycle_RelaxedCollisions_AdaptiveTiming)->Unit(benchmark::kMicrosecond);
 void BM_AlarmCycle_EmergencyStop(benchmark::State& s) { alarm_cycle(s, "emergency-stop"); }
 void BM_AlarmCycle_DeferrableStop(benchmark::State& s) { alarm_cycle(s, "deferrable-stop"); }
 BENCHMARK(BM_AlarmCycle_EmergencyStop)->UseManualTime()->Unit(benchmark::kMicrosecond);

@@ -58,10 +58,25 @@ walking::Foot landing_of(const walking::Plan& plan, const walking::RobotState& s
   return gait.foot(gait.support == walking::Support::kLeft ? walking::Side::kRight : walking::Side::kLeft);
 }
 
+namespace {
+
+// A plan made this cycle carries the timing it was made for (adaptive timing may have changed it).
+void retime(const Decision& decision, walking::Plant& plant) {
+  if (decision.plan == nullptr || decision.plan_offset != 0) return;
+  const walking::GaitState& gait = plant.state().gait;
+  if (decision.plan->first_support == gait.first_support && decision.plan->current_period == gait.current_period) {
+    return;
+  }
+  plant.retime(decision.plan->first_support, decision.plan->current_period);
+}
+
+}  // namespace
+
 void apply(const Decision& decision, walking::Plant& plant) {
   switch (decision.command) {
     case Command::kWalk:
       if (plant.standing()) throw std::logic_error("strategies::apply: command 'walk' while the plant is standing");
+      retime(decision, plant);
       plant.advance(decision.jerk, decision.landing);
       return;
     case Command::kStand:
@@ -71,6 +86,7 @@ void apply(const Decision& decision, walking::Plant& plant) {
     case Command::kResume:
       if (!plant.standing()) throw std::logic_error("strategies::apply: command 'resume' while the plant is walking");
       plant.resume();
+      retime(decision, plant);
       plant.advance(decision.jerk, decision.landing);
       return;
   }

@@ -107,7 +107,7 @@ void PassiveSafety::follow_or_stand(const walking::RobotState& state) {
     stand();
     return;
   }
-  apply_unstored(planner().controller().plan(), state);
+  apply_unstored(last_plan(), state);
 }
 
 }  // namespace crowdwalk::strategies

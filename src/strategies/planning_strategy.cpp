@@ -1,6 +1,8 @@
 #include "crowdwalk/strategies/planning_strategy.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <utility>
 
 namespace crowdwalk::strategies {
@@ -11,7 +13,45 @@ StrategySettings named(StrategySettings settings, const std::string& name) {
   return settings;
 }
 
+double level_violation(const walking::Plan& plan, Index level) {
+  return plan.satisfied(level) ? 0.0 : std::sqrt(plan.level_violation_sq[level]);
+}
+
 }  // namespace
+
+void timing_candidates(const walking::GaitState& gait, const AdaptiveTiming& timing,
+                       const walking::RobotSettings& robot, std::vector<TimingCandidate>& out) {
+  out.clear();
+  const Index K = robot.samples_per_step();
+  const Index current = gait.period_samples(K);
+  const bool both_feet = timing.first_support && gait.support == walking::Support::kDouble;
+  const auto add = [&](Index length) {
+    const Index encoded = length == K ? 0 : length;  // nominal stays 0, as in the fixed timing
+    out.push_back({gait.first_support, encoded});
+    if (both_feet) out.push_back({walking::other(gait.first_support), encoded});
+  };
+  add(current);
+  const Index lo = std::max(timing.min_samples(robot), gait.phase + 1);
+  const Index hi = timing.max_samples(robot);
+  for (Index d = 1; current - d >= lo || current + d <= hi; ++d) {
+    if (current - d >= lo) add(current - d);  // shorter first: the faster step
+    if (current + d <= hi) add(current + d);
+  }
+}
+
+bool better_timing(const walking::Plan& a, const walking::Plan& b, double tolerance) {
+  const bool a_failed = a.status() == lexls::Status::kNumericalFailure;
+  const bool b_failed = b.status() == lexls::Status::kNumericalFailure;
+  if (a_failed != b_failed) return b_failed;
+  const auto levels = static_cast<Index>(std::min(a.level_satisfied.size(), b.level_satisfied.size()));
+  for (Index j = 0; j + 1 < levels; ++j) {
+    const double va = level_violation(a, j);
+    const double vb = level_violation(b, j);
+    if (va < vb - tolerance) return true;
+    if (va > vb + tolerance) return false;
+  }
+  return false;
+}
 
 PlanningStrategy::PlanningStrategy(std::string name, const walking::RobotSettings& robot,
                                    const walking::ControllerSettings& controller, const StrategySettings& settings,
@@ -19,6 +59,7 @@ PlanningStrategy::PlanningStrategy(std::string name, const walking::RobotSetting
     : name_(std::move(name)), layout_(std::move(layout)), planner_(robot, controller, named(settings, name_), layout_) {
   decision_.level_satisfied.reserve(layout_.levels.size());
   decision_.level_violation_sq.setZero(static_cast<Index>(layout_.levels.size()));
+  adaptive_ = settings.adaptive_timing.enabled(robot);
 }
 
 void PlanningStrategy::reset() {
@@ -33,6 +74,27 @@ void PlanningStrategy::restart_planner() { planner_.reset(); }
 
 const walking::Plan& PlanningStrategy::solve(const walking::RobotState& state, const CycleInput& input,
                                              Index num_samples, bool with_reference) {
+  const bool first = decision_.solves == 0;
+  if (!adaptive_) {
+    const walking::Plan& plan = solve_once(state, input, num_samples, with_reference);
+    if (first) report(plan);
+    return plan;
+  }
+  timing_candidates(state.gait, settings().adaptive_timing, planner_.controller().robot(), candidates_);
+  const double tolerance = planner_.controller().controller().satisfaction_tolerance;
+  walking::RobotState candidate = state;
+  for (std::size_t c = 0; c < candidates_.size(); ++c) {
+    candidate.gait.first_support = candidates_[c].first_support;
+    candidate.gait.current_period = candidates_[c].current_period;
+    const walking::Plan& plan = solve_once(candidate, input, num_samples, with_reference);
+    if (c == 0 || better_timing(plan, best_, tolerance)) best_ = plan;
+  }
+  if (first) report(best_);
+  return best_;
+}
+
+const walking::Plan& PlanningStrategy::solve_once(const walking::RobotState& state, const CycleInput& input,
+                                                  Index num_samples, bool with_reference) {
   const walking::Plan& plan = planner_.plan(state, input.reference_velocity, input.people, num_samples,
                                             with_reference ? followed_plan() : nullptr);
   Decision& d = decision_;
@@ -40,7 +102,6 @@ const walking::Plan& PlanningStrategy::solve(const walking::RobotState& state, c
   d.iterations += plan.info.iterations;
   d.solve_time_us += plan.info.solve_time_us;
   d.build_time_us += plan.build_time_us;
-  if (d.solves == 1) report(plan);
   return plan;
 }
 

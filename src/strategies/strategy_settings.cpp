@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "crowdwalk/core/error.hpp"
 #include "crowdwalk/strategies/registry.hpp"
@@ -23,6 +24,22 @@ std::optional<ReferenceCom> reference_com_from_string(std::string_view text) {
   return std::nullopt;
 }
 
+namespace {
+
+Index samples_of(double duration, const walking::RobotSettings& robot) {
+  if (duration == 0.0) return robot.samples_per_step();
+  return static_cast<Index>(std::llround(duration / robot.sampling_period));
+}
+
+}  // namespace
+
+Index AdaptiveTiming::min_samples(const walking::RobotSettings& robot) const { return samples_of(min_step_duration, robot); }
+Index AdaptiveTiming::max_samples(const walking::RobotSettings& robot) const { return samples_of(max_step_duration, robot); }
+bool AdaptiveTiming::enabled(const walking::RobotSettings& robot) const {
+  const Index K = robot.samples_per_step();
+  return first_support || min_samples(robot) < K || max_samples(robot) > K;
+}
+
 void StrategySettings::validate(const walking::RobotSettings& robot, const walking::ControllerSettings& controller,
                                 std::string_view context) const {
   const auto key = [&](std::string_view field) { return std::string(context) + "." + std::string(field); };
@@ -36,6 +53,24 @@ void StrategySettings::validate(const walking::RobotSettings& robot, const walki
   require(min_deferred_horizon >= 1 && min_deferred_horizon <= N,
           key("min_deferred_horizon") + ": expected an integer in [1, " + std::to_string(N) +
               "] (N = controller.horizon / robot.sampling_period), got " + std::to_string(min_deferred_horizon));
+  const AdaptiveTiming& a = adaptive_timing;
+  for (const auto& [field, value] : {std::pair<const char*, double>{"min_step_duration", a.min_step_duration},
+                                     std::pair<const char*, double>{"max_step_duration", a.max_step_duration}}) {
+    const std::string k = key("adaptive_timing.") + field;
+    require(std::isfinite(value) && value >= 0.0 && value / robot.sampling_period <= static_cast<double>(walking::kMaxStepSamples),
+            k + ": expected 0 (robot.step_duration) or a duration in (0, " +
+                walking::format_number(static_cast<double>(walking::kMaxStepSamples) * robot.sampling_period) +
+                "] [s], got " + walking::format_number(value));
+    const double samples = value / robot.sampling_period;
+    require(std::abs(samples - std::round(samples)) <= 1e-9 * std::max(1.0, samples),
+            k + ": expected a multiple of robot.sampling_period (" + walking::format_number(robot.sampling_period) +
+                " s), got " + walking::format_number(value));
+  }
+  const Index K = robot.samples_per_step();
+  require(a.min_samples(robot) >= 1 && a.min_samples(robot) <= K && K <= a.max_samples(robot),
+          key("adaptive_timing") + ": expected min_step_duration <= robot.step_duration (" +
+              walking::format_number(robot.step_duration) + " s) <= max_step_duration, got [" +
+              walking::format_number(a.min_step_duration) + ", " + walking::format_number(a.max_step_duration) + "]");
 }
 
 }  // namespace crowdwalk::strategies

@@ -22,10 +22,12 @@ Plant::Plant(const RobotSettings& robot)
 }
 
 void Plant::reset(const RobotState& state) {
-  const Index K = robot_.samples_per_step();
+  require(state.gait.current_period >= 0, "Plant::reset: gait current_period: expected >= 0 (0: nominal), got " +
+                                              std::to_string(state.gait.current_period));
+  const Index L = state.gait.period_samples(robot_.samples_per_step());
   require(
-      state.gait.phase >= 0 && state.gait.phase < K,
-      "Plant::reset: gait phase: expected in [0, " + std::to_string(K) + "), got " + std::to_string(state.gait.phase));
+      state.gait.phase >= 0 && state.gait.phase < L,
+      "Plant::reset: gait phase: expected in [0, " + std::to_string(L) + "), got " + std::to_string(state.gait.phase));
   for (Index r = 0; r < 3; ++r) {
     for (Index a = 0; a < 2; ++a) require_finite("Plant::reset: CoM state", state.com(r, a));
   }
@@ -42,8 +44,9 @@ void Plant::advance(const Vector2& jerk, const Foot& landing) {
   for (Index a = 0; a < 2; ++a) state_.com.col(a) = A_ * state_.com.col(a) + B_ * jerk[a];
   ++state_.sample;
   GaitState& gait = state_.gait;
-  if (++gait.phase < robot_.samples_per_step()) return;
+  if (++gait.phase < gait.period_samples(robot_.samples_per_step())) return;
   gait.phase = 0;
+  gait.current_period = 0;  // later periods are nominal until retimed
   if (gait.support == Support::kDouble) {
     gait.support = support_of(gait.first_support);
     return;
@@ -52,6 +55,20 @@ void Plant::advance(const Vector2& jerk, const Foot& landing) {
   gait.foot(lifted) = landing;
   gait.support = support_of(lifted);
   ++steps_taken_;
+}
+
+void Plant::retime(Side first_support, Index current_period) {
+  if (mode_ != PlantMode::kWalking) throw std::logic_error("Plant::retime: the robot is standing");
+  GaitState& gait = state_.gait;
+  require(current_period == 0 || (current_period > gait.phase && current_period <= kMaxStepSamples),
+          "Plant::retime: current_period: expected 0 (nominal) or in (phase, " + std::to_string(kMaxStepSamples) +
+              "] with phase " + std::to_string(gait.phase) + ", got " + std::to_string(current_period));
+  require(current_period != 0 || gait.phase < robot_.samples_per_step(),
+          "Plant::retime: current_period: the nominal period has ended at phase " + std::to_string(gait.phase));
+  require(gait.support == Support::kDouble || first_support == gait.first_support,
+          "Plant::retime: first_support: only a double support chooses its first foot");
+  gait.first_support = first_support;
+  gait.current_period = current_period;
 }
 
 void Plant::advance_standing() {
@@ -95,6 +112,7 @@ void Plant::resume() {
   }
   gait.support = Support::kDouble;
   gait.phase = 0;
+  gait.current_period = 0;
   mode_ = PlantMode::kWalking;
 }
 

@@ -26,8 +26,13 @@ void SupportSchedule::build(const GaitState& gait, Index num_samples) {
     throw InvalidInput("SupportSchedule: num_samples: expected in [1, " + std::to_string(max_samples_) + "], got " +
                        std::to_string(num_samples));
   }
-  if (!(gait.phase >= 0 && gait.phase < K)) {
-    throw InvalidInput("SupportSchedule: gait phase: expected in [0, " + std::to_string(K) + "), got " +
+  if (!(gait.current_period >= 0)) {
+    throw InvalidInput("SupportSchedule: gait current_period: expected >= 0 (0: nominal), got " +
+                       std::to_string(gait.current_period));
+  }
+  const Index L = gait.period_samples(K);  // the current period's length; later ones last K
+  if (!(gait.phase >= 0 && gait.phase < L)) {
+    throw InvalidInput("SupportSchedule: gait phase: expected in [0, " + std::to_string(L) + "), got " +
                        std::to_string(gait.phase));
   }
   if (gait.support == Support::kDouble) {
@@ -38,7 +43,11 @@ void SupportSchedule::build(const GaitState& gait, Index num_samples) {
     }
   }
   num_samples_ = num_samples;
-  const Index last_period = (gait.phase + num_samples) / K;
+  // Sample i belongs to period j(i) = 0 while phase + i < L, else 1 + (phase + i − L) div K; with
+  // L = K this is (phase + i) div K. Period j ≥ 1 starts at sample L − phase + (j − 1)K.
+  const auto period_of = [&](Index i) { return gait.phase + i < L ? Index{0} : 1 + (gait.phase + i - L) / K; };
+  const auto start_of = [&](Index j) { return L - gait.phase + (j - 1) * K; };
+  const Index last_period = period_of(num_samples);
   intervals_.clear();
   num_variables_ = 0;
   first_variable_interval_ = -1;
@@ -46,8 +55,8 @@ void SupportSchedule::build(const GaitState& gait, Index num_samples) {
   Side next_side = gait.support == Support::kLeft ? Side::kRight : Side::kLeft;  // single support: alternate
   for (Index j = 0; j <= last_period; ++j) {
     SupportInterval s;
-    s.first_sample = j == 0 ? 0 : j * K - gait.phase;
-    s.last_sample = std::min(num_samples, (j + 1) * K - gait.phase - 1);
+    s.first_sample = j == 0 ? 0 : start_of(j);
+    s.last_sample = std::min(num_samples, start_of(j + 1) - 1);
     if (j == 0) {
       s.kind = gait.support;
       if (gait.support == Support::kDouble) {
@@ -75,7 +84,7 @@ void SupportSchedule::build(const GaitState& gait, Index num_samples) {
 
   interval_of_sample_.resize(static_cast<std::size_t>(num_samples));
   for (Index i = 1; i <= num_samples; ++i) {
-    interval_of_sample_[static_cast<std::size_t>(i - 1)] = (gait.phase + i) / K;
+    interval_of_sample_[static_cast<std::size_t>(i - 1)] = period_of(i);
   }
 }
 

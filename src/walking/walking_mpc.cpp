@@ -240,6 +240,8 @@ void WalkingMpc::extract_plan() {
   const Index N = problem_.num_samples();
   plan_.absolute_sample = problem_.state().sample;
   plan_.num_samples = N;
+  plan_.first_support = problem_.state().gait.first_support;
+  plan_.current_period = problem_.state().gait.current_period;
   for (auto* m :
        {&plan_.jerk, &plan_.com, &plan_.com_velocity, &plan_.com_acceleration, &plan_.cop, &plan_.capture_point}) {
     if (m->rows() != N) m->setZero(N, 2);

@@ -81,7 +81,13 @@ TEST(Scenario, UnknownKeysAreErrors) {
             "velocity_error_bound, error_model, tracking_position_gain, tracking_velocity_gain)");
   EXPECT_EQ(error_of("strategy: {d0: 0.5}\n"),
             "test.yaml: unknown key 'strategy.d0' (expected one of: name, min_separation, reference_com, "
-            "replan_when_stopped, min_deferred_horizon, present_feasibility_first)");
+            "replan_when_stopped, min_deferred_horizon, present_feasibility_first, adaptive_timing)");
+  EXPECT_EQ(error_of("strategy:\n  adaptive_timing: {first_support: true, step: 1}\n"),
+            "test.yaml: unknown key 'strategy.adaptive_timing.step' (expected one of: first_support, "
+            "min_step_duration, max_step_duration)");
+  EXPECT_EQ(error_of("strategy:\n  adaptive_timing: {max_step_duration: 0.7}\n"),
+            "test.yaml: strategy.adaptive_timing: expected min_step_duration <= robot.step_duration (0.8 s) <= "
+            "max_step_duration, got [0, 0.7]");
   EXPECT_EQ(error_of("robot:\n  foo: 1\n"),
             "test.yaml: unknown key 'robot.foo' (expected one of: com_height, gravity, foot_length, foot_width, "
             "leg_length, feet_separation, max_feet_separation, max_step_length, leg_polygon_sides, step_duration, "

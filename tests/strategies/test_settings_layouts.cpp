@@ -43,7 +43,8 @@ TEST(StrategySettings, VisitListsEveryFieldOnceInOrder) {
   const StrategySettings s;
   s.visit([&](const char* name, const auto&) { names.emplace_back(name); });
   EXPECT_EQ(names, (std::vector<std::string>{"name", "min_separation", "reference_com", "replan_when_stopped",
-                                             "min_deferred_horizon", "present_feasibility_first"}));
+                                             "min_deferred_horizon", "present_feasibility_first",
+                                             "adaptive_timing"}));
   StrategySettings t;
   t.visit([](const char* name, auto& field) {
     if constexpr (std::is_same_v<std::decay_t<decltype(field)>, double>) {

@@ -75,3 +75,101 @@ TEST(SupportSchedule, ShortHorizon) {
 
 }  // namespace
 }  // namespace crowdwalk::walking
+
+namespace crowdwalk::walking {
+namespace {
+
+// The oracle of a retimed current period: walk through the samples one by one as the plant does
+// (the current period ends after L samples counted from its start, every later one after K) and
+// number the periods met; then the schedule's sample → period, the kinds, fixed feet and
+// variables must follow from it.
+std::vector<Index> periods_by_counting(Index phase, Index L, Index K, Index N) {
+  std::vector<Index> out;
+  Index period = 0;
+  Index elapsed = phase;
+  for (Index i = 1; i <= N; ++i) {
+    ++elapsed;
+    if (elapsed == (period == 0 ? L : K)) {
+      ++period;
+      elapsed = 0;
+    }
+    out.push_back(period);
+  }
+  return out;
+}
+
+TEST(SupportSchedule, RetimedCurrentPeriodFollowsTheCountingOracle) {
+  const Index K = 8;
+  for (const Index N : {Index{18}, Index{7}}) {
+    SupportSchedule s(18, K);
+    for (const Support support : {Support::kLeft, Support::kRight, Support::kDouble}) {
+      for (Index L = 1; L <= 12; ++L) {
+        for (Index phase = 0; phase < L; ++phase) {
+          GaitState g = single(support, phase);
+          if (support == Support::kDouble) g.feet[1].position = {1.0, -0.1};
+          g.first_support = Side::kLeft;
+          g.current_period = L;
+          s.build(g, N);
+          const std::vector<Index> expected = periods_by_counting(phase, L, K, N);
+          const std::string where = "N " + std::to_string(N) + " L " + std::to_string(L) + " phase " +
+                                    std::to_string(phase) + " support " + std::string(to_string(support));
+          ASSERT_EQ(s.intervals().size(), static_cast<std::size_t>(expected.back() + 1)) << where;
+          Side side = support == Support::kLeft ? Side::kRight : Side::kLeft;  // the first foot to move
+          if (support == Support::kDouble) side = Side::kLeft;                 // first_support
+          Index variables = 0;
+          for (Index j = 1; j <= expected.back(); ++j) {
+            const SupportInterval& in = s.intervals()[static_cast<std::size_t>(j)];
+            EXPECT_EQ(in.kind, support_of(side)) << where << " period " << j;
+            const bool fixed = support == Support::kDouble && j == 1;
+            EXPECT_EQ(in.is_variable(), !fixed) << where << " period " << j;
+            if (fixed) {
+              EXPECT_EQ(in.foot.position, g.foot(Side::kLeft).position) << where;
+            } else {
+              EXPECT_EQ(in.variable, variables++) << where;
+            }
+            side = other(side);
+          }
+          EXPECT_EQ(s.num_variables(), variables) << where;
+          for (Index i = 1; i <= N; ++i) {
+            const Index j = expected[static_cast<std::size_t>(i - 1)];
+            EXPECT_EQ(s.interval_index_of_sample(i), j) << where << " sample " << i;
+            const SupportInterval& in = s.intervals()[static_cast<std::size_t>(j)];
+            EXPECT_LE(in.first_sample, i) << where;
+            EXPECT_GE(in.last_sample, i) << where;
+            if (j > 0 && (i == 1 || expected[static_cast<std::size_t>(i - 2)] != j)) {
+              EXPECT_EQ(in.first_sample, i) << where;  // a period starts where the counting starts it
+            }
+          }
+          // L = K is the nominal timing, bit for bit the fixed schedule.
+          if (L == K) {
+            GaitState nominal = g;
+            nominal.current_period = 0;
+            SupportSchedule t(18, K);
+            t.build(nominal, N);
+            for (Index i = 1; i <= N; ++i) EXPECT_EQ(t.interval_index_of_sample(i), s.interval_index_of_sample(i));
+            EXPECT_EQ(t.num_variables(), s.num_variables());
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(SupportSchedule, RetimedPeriodRejectsAPhaseBeyondItsEnd) {
+  SupportSchedule s(18, 8);
+  GaitState g = single(Support::kLeft, 5);
+  g.current_period = 5;
+  EXPECT_THROW(s.build(g, 18), InvalidInput);
+  g.current_period = 6;
+  EXPECT_NO_THROW(s.build(g, 18));
+  EXPECT_EQ(s.variable_interval(0).first_sample, 1);  // the swing foot lands at the next sample
+  g.current_period = -1;
+  EXPECT_THROW(s.build(g, 18), InvalidInput);
+  g = single(Support::kLeft, 9);  // a longer period may run past K
+  g.current_period = 10;
+  EXPECT_NO_THROW(s.build(g, 18));
+  EXPECT_EQ(s.variable_interval(0).first_sample, 1);
+}
+
+}  // namespace
+}  // namespace crowdwalk::walking

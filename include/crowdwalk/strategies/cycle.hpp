@@ -93,7 +93,9 @@ struct Decision {
 /// lift-off place (walking::Plant::advance ignores the landing unless a single support ends).
 [[nodiscard]] walking::Foot landing_of(const walking::Plan& plan, const walking::RobotState& state);
 
-/// Carries out `decision` on `plant` (advance, stand, resume, as documented in Command). Throws
+/// Carries out `decision` on `plant` (advance, stand, resume, as documented in Command). A plan
+/// made this cycle (plan_offset 0) whose timing (Plan::first_support, current_period) differs
+/// from the plant's retimes it first (walking::Plant::retime). Throws
 /// std::logic_error when the command does not fit the plant's mode (kWalk while standing).
 void apply(const Decision& decision, walking::Plant& plant);
 

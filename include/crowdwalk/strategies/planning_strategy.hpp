@@ -4,12 +4,29 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "crowdwalk/strategies/crowd_planner.hpp"
 #include "crowdwalk/strategies/strategy.hpp"
 #include "crowdwalk/strategies/strategy_settings.hpp"
 
 namespace crowdwalk::strategies {
+
+/// A timing of the current support period to plan for (adaptive timing).
+struct TimingCandidate {
+  walking::Side first_support = walking::Side::kRight;
+  Index current_period = 0;  ///< GaitState::current_period (0: nominal K)
+};
+
+/// The candidates of `gait` under `timing`, the current timing first (ties keep it), then the
+/// other first foot (double support, timing.first_support), then every period length L ∈
+/// [L_min, L_max] with L > phase by increasing |L − L_current| (for each, the current foot first).
+void timing_candidates(const walking::GaitState& gait, const AdaptiveTiming& timing,
+                       const walking::RobotSettings& robot, std::vector<TimingCandidate>& out);
+/// The hierarchy's own order on two plans of one cycle: at the first constraint level (every level
+/// but the last) whose violation norms ‖v_j‖ (0 when satisfied) differ by more than `tolerance`,
+/// the smaller wins. A numerical failure loses to any plan without one. True when `a` beats `b`.
+[[nodiscard]] bool better_timing(const walking::Plan& a, const walking::Plan& b, double tolerance);
 
 class PlanningStrategy : public Strategy {
  public:
@@ -33,9 +50,14 @@ class PlanningStrategy : public Strategy {
   /// Forgets the controller's warm start (after a change of gait, e.g. from a standing state).
   void restart_planner();
   /// planner().plan(...) over N′ samples with the followed plan as reference when `with_reference`;
-  /// adds the solve to the decision's counters; the first solve of a cycle sets its report.
+  /// adds the solve to the decision's counters; the first solve of a cycle sets its report. With
+  /// settings().adaptive_timing enabled: one plan per candidate timing (timing_candidates), the
+  /// lexicographically best kept (better_timing); its Plan::first_support, current_period say
+  /// which, and apply() retimes the plant to it.
   const walking::Plan& solve(const walking::RobotState& state, const CycleInput& input, Index num_samples,
                              bool with_reference);
+  /// The plan of the last solve() (the chosen candidate under adaptive timing).
+  [[nodiscard]] const walking::Plan& last_plan() const { return adaptive_ ? best_ : planner_.controller().plan(); }
   /// Adopts `plan` (made this cycle from `state`): it becomes the followed plan; command kWalk or
   /// kResume with its first jerk; the decision's report becomes this plan's.
   void adopt(const walking::Plan& plan, const walking::RobotState& state, Command command);
@@ -58,12 +80,17 @@ class PlanningStrategy : public Strategy {
 
  private:
   void report(const walking::Plan& plan);
+  const walking::Plan& solve_once(const walking::RobotState& state, const CycleInput& input, Index num_samples,
+                                  bool with_reference);
 
   std::string name_;
   walking::LevelLayout layout_;
   CrowdPlanner planner_;
   walking::Plan followed_;
   bool has_followed_ = false;
+  bool adaptive_ = false;
+  std::vector<TimingCandidate> candidates_;
+  walking::Plan best_;
 };
 
 }  // namespace crowdwalk::strategies

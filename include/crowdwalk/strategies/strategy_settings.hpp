@@ -27,6 +27,40 @@ enum class ReferenceCom : std::uint8_t {
 /// Parses "previous_plan", "reference_velocity"; nullopt otherwise.
 [[nodiscard]] std::optional<ReferenceCom> reference_com_from_string(std::string_view text);
 
+/// Adaptive step timing by candidates (issue 19 item 2; doc/walking.md §2, doc/strategies.md):
+/// each solve is repeated for a few timings of the current support period and the
+/// lexicographically best plan is kept (per constraint level in priority order, the violation
+/// norm compared within controller.satisfaction_tolerance; the objective level is not compared,
+/// so ties keep the current timing). Off by default: the paper's fixed timing.
+struct AdaptiveTiming {
+  /// In double support, also try the other foot as the first support (the foot has not lifted,
+  /// so the choice may change every cycle until the double support ends) [default: false].
+  bool first_support = false;
+  /// Range of the current support period's total duration [s], multiples of
+  /// robot.sampling_period; 0: robot.step_duration (so 0, 0 keeps the nominal duration). Every
+  /// length L in the range with L > phase is a candidate; later periods stay nominal.
+  double min_step_duration = 0.0;
+  double max_step_duration = 0.0;
+
+  /// True when some candidate other than the current timing can exist.
+  [[nodiscard]] bool enabled(const walking::RobotSettings& robot) const;
+  /// The range in samples [L_min, L_max] (0 replaced by K).
+  [[nodiscard]] Index min_samples(const walking::RobotSettings& robot) const;
+  [[nodiscard]] Index max_samples(const walking::RobotSettings& robot) const;
+
+  template <class F>
+  void visit(F&& f) { visit_fields(*this, f); }
+  template <class F>
+  void visit(F&& f) const { visit_fields(*this, f); }
+  template <class S, class F>
+  static void visit_fields(S& s, F& f) {
+    f("first_support", s.first_support);
+    f("min_step_duration", s.min_step_duration);
+    f("max_step_duration", s.max_step_duration);
+  }
+  bool operator==(const AdaptiveTiming&) const = default;
+};
+
 /// One struct for every strategy: each strategy reads the fields it needs (see doc/strategies.md;
 /// a field a strategy does not read is ignored by it, never an error).
 struct StrategySettings {
@@ -49,6 +83,8 @@ struct StrategySettings {
   /// [default: true] (doc/strategies.md §2); false: Hierarchy 2 read literally, {F_1..N} as one
   /// level, whose least-squares violation, when F cannot be satisfied, is largest at sample 1.
   bool present_feasibility_first = true;
+  /// All strategies: adaptive step timing [default: off].
+  AdaptiveTiming adaptive_timing{};
 
   template <class F>
   void visit(F&& f) { visit_fields(*this, f); }
@@ -62,11 +98,14 @@ struct StrategySettings {
     f("replan_when_stopped", s.replan_when_stopped);
     f("min_deferred_horizon", s.min_deferred_horizon);
     f("present_feasibility_first", s.present_feasibility_first);
+    f("adaptive_timing", s.adaptive_timing);
   }
 
   /// Throws crowdwalk::InvalidInput "<context>.<field>: expected ..., got ...": name not a
   /// registered strategy, min_separation not a finite number ≥ 0, reference_com unknown,
-  /// min_deferred_horizon not in [1, N] (N = controller.num_samples(robot)).
+  /// min_deferred_horizon not in [1, N] (N = controller.num_samples(robot)), an adaptive_timing
+  /// duration not 0 or a positive multiple of robot.sampling_period, or a range that does not
+  /// contain robot.step_duration.
   void validate(const walking::RobotSettings& robot, const walking::ControllerSettings& controller,
                 std::string_view context = "strategy") const;
 

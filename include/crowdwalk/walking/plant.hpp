@@ -57,6 +57,11 @@ class Plant {
   /// the support period ends and the next support is a new single support, the swing foot lands
   /// on `landing` (ignored otherwise).
   void advance(const Vector2& jerk, const Foot& landing);
+  /// Walking only (std::logic_error when standing): changes the timing of the current period
+  /// (adaptive timing, walking.md §2): its length L = current_period (0: nominal K), which must
+  /// exceed the elapsed phase, and in double support the foot that supports next. Throws
+  /// crowdwalk::InvalidInput otherwise (a first foot changed in single support included).
+  void retime(Side first_support, Index current_period);
   /// Standing only (std::logic_error when walking): one period of the pendulum about the held CoP.
   void advance_standing();
 

@@ -28,12 +28,16 @@ struct Foot {
   double yaw = 0.0;
 };
 
-/// Where the robot is in the fixed step timing. A support period lasts K = samples_per_step
-/// samples; `phase` ∈ [0, K) counts the samples of the current one already elapsed, so absolute
-/// sample k + (K − phase) is the first of the next period.
+/// Where the robot is in the step timing. A support period lasts K = samples_per_step samples,
+/// except the current one, which lasts L = period_samples(K) (`current_period`, 0: nominal K;
+/// set by an adaptive-timing strategy, walking.md §2); `phase` ∈ [0, L) counts the samples of the
+/// current one already elapsed, so absolute sample k + (L − phase) is the first of the next period.
 struct GaitState {
   Support support = Support::kDouble;
   Index phase = 0;
+  /// Length L of the current support period [samples]; 0: the nominal K. The plant resets it to
+  /// 0 when the period ends, so later periods are nominal.
+  Index current_period = 0;
   /// Feet on the ground, indexed by Side. In single support, the swing foot's entry is where it
   /// lifted off (it lands where the controller's plan says when the period ends).
   std::array<Foot, 2> feet{};
@@ -42,6 +46,8 @@ struct GaitState {
 
   [[nodiscard]] const Foot& foot(Side side) const { return feet[index_of(side)]; }
   [[nodiscard]] Foot& foot(Side side) { return feet[index_of(side)]; }
+  /// L, the length of the current period, given the nominal K [samples].
+  [[nodiscard]] Index period_samples(Index K) const { return current_period > 0 ? current_period : K; }
 };
 
 /// The robot at absolute sample k (time t = k·T).

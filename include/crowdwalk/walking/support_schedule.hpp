@@ -28,7 +28,8 @@ struct SupportInterval {
 };
 
 /// Supports of samples 1..N from a gait state: sample i belongs to support period
-/// j = (phase + i) div K; period 0 is the current support. After a double support the first
+/// j = (phase + i) div K (with a retimed current period of L samples: 0 while phase + i < L, else
+/// 1 + (phase + i − L) div K); period 0 is the current support. After a double support the first
 /// single support is the (already placed, so fixed) foot `first_support`; every later single
 /// support is a new footstep, a decision variable, on alternating sides.
 /// Storage is reserved by the constructor; build() does not allocate.
@@ -38,7 +39,7 @@ class SupportSchedule {
   /// Reserves for horizons up to `max_samples`.
   SupportSchedule(Index max_samples, Index samples_per_step);
 
-  /// Throws crowdwalk::InvalidInput when num_samples ∉ [1, max_samples], phase ∉ [0, K), or a
+  /// Throws crowdwalk::InvalidInput when num_samples ∉ [1, max_samples], phase ∉ [0, L), or a
   /// double support has feet of different yaw.
   void build(const GaitState& gait, Index num_samples);
 

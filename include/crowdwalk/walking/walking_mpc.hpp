@@ -33,6 +33,9 @@ struct PlannedFootstep {
 struct Plan {
   Index absolute_sample = 0;                      ///< k, the cycle's sample
   Index num_samples = 0;                          ///< N′
+  /// The timing the plan was made for (the state's GaitState::first_support, current_period).
+  Side first_support = Side::kRight;
+  Index current_period = 0;
   Eigen::Matrix<double, Eigen::Dynamic, 2> jerk;  ///< u_0..u_{N′−1} [m/s³]
   Eigen::Matrix<double, Eigen::Dynamic, 2> com, com_velocity, com_acceleration, cop, capture_point;
   std::vector<PlannedFootstep> footsteps;     ///< s₁..s_m

@@ -1,0 +1,22 @@
+# The Tables IV–V sweep (../paper-tables.yaml: same seed, crowds, grid) on a base that chooses
+# the first foot (paper-base-first-support.yaml), to pair crowd by crowd with ../paper-tables.yaml:
+#
+#   crowdwalk sweep scenarios/paper-tables.yaml --out runs/tables
+#   crowdwalk sweep scenarios/gait/paper-tables-first-support.yaml --out runs/tables-first-support
+#   python3 scripts/gait/paired.py runs/tables runs/tables-first-support
+name: paper-tables-first-support
+description: Tables IV and V with the first foot chosen in double support (gait/paper-base-first-support.yaml)
+seed: 2016
+crowds: 100
+duration: 20
+scenario: paper-base-first-support.yaml
+grid:
+  strategy: [emergency-stop, deferrable-stop, relaxed-collisions, relaxed-all]
+  horizon: [1.8]
+  fov_radius: [4]
+  crowd_speed: [0.5]
+  crowd_size: [16]
+  position_error: [0, 0.15, 0.3]   # ‖m̃‖ [m]
+  velocity_error: [0, 0.05, 0.1]   # ‖ṁ̃‖ [m/s]; the pairs are the product, position outermost
+  error_model: [exact]             # perception.error_model (doc/crowd.md §5)
+  d0: [0.5]
