@@ -18,10 +18,18 @@ int main(int argc, char** argv) {
   crowdwalk::app::add_sweep_command(app);
   crowdwalk::app::add_merge_command(app);
   crowdwalk::app::add_report_command(app);
+  crowdwalk::app::add_columns_command(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    // A command's own exit code (e.g. 130 for an interrupted sweep), already reported by it.
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version are "errors" with code 0; every other parse error (an unknown option, a
+    // missing or malformed value) is bad input like any other: exit 2 with the house's prefix.
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "crowdwalk: error: %s\nRun with --help for more information.\n", e.what());
+    return 2;
   } catch (const crowdwalk::InvalidInput& e) {
     std::fprintf(stderr, "crowdwalk: error: %s\n", e.what());
     return 2;
