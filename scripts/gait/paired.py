@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Pair two sweeps over the same crowds (e.g. scenarios/paper-tables.yaml and
+scenarios/gait/paper-tables-adaptive.yaml: same seed, grid, crowds), run by run, per strategy.
+
+    paired.py RUNS_A RUNS_B [--strategy NAME]...
+
+RUNS_A, RUNS_B: the sweeps' folders (their runs.csv) or the runs.csv files. Runs are paired by
+(strategy, position_error, velocity_error, crowd_index); only runs present in both are counted.
+Per strategy, a Markdown row: failures of A and B with their 95 % Wilson intervals, falls and
+collisions, the discordant pairs (fails in A only / in B only) with the exact two-sided McNemar
+p-value (binomial, p = 1/2, on the discordant pairs), the median robot velocity toward the person
+at collision (collision_robot_velocity, ċ·n) and the median over runs of the runs' median
+cycle time (build + solve of every hierarchy of the cycle, so every candidate of adaptive timing;
+not deterministic, it measures the machine: compare sweeps run under the same load). Standard library only.
+"""
+import math
+import os
+import statistics
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fidelity"))
+from compare import num, read, wilson  # noqa: E402
+
+KEY = ("strategy", "position_error", "velocity_error", "crowd_index")
+
+
+def runs(path):
+    if os.path.isdir(path):
+        path = os.path.join(path, "runs.csv")
+    return {tuple(r[k] for k in KEY): r for r in read(path)}
+
+
+def mcnemar_exact(b, c):
+    """Two-sided exact McNemar p-value: 2·P(X ≤ min(b, c)), X ~ Binomial(b + c, 1/2), at most 1."""
+    n = b + c
+    if n == 0:
+        return 1.0
+    tail = sum(math.comb(n, i) for i in range(min(b, c) + 1)) / 2 ** n
+    return min(1.0, 2 * tail)
+
+
+def failed(r):
+    return r["outcome"] in ("collision", "fall")
+
+
+def pct_interval(k, n):
+    lo, hi = wilson(k, n)
+    return f"{100 * k / n:.1f} % [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def median(values, fmt="{:.2f}"):
+    return fmt.format(statistics.median(values)) if values else "–"
+
+
+def main(argv):
+    args = argv[1:]
+    strategies = []
+    while "--strategy" in args:
+        i = args.index("--strategy")
+        strategies.append(args[i + 1])
+        del args[i:i + 2]
+    if len(args) != 2:
+        sys.exit(__doc__)
+    a, b = runs(args[0]), runs(args[1])
+    keys = sorted(set(a) & set(b))
+    if not strategies:
+        strategies = list(dict.fromkeys(k[0] for k in keys))
+    print("| strategy | runs | failures A | failures B | falls A / B | collisions A / B | fail A only | fail B only "
+          "| McNemar p | robot velocity at collision A / B [m/s] | cycle time A / B [µs] |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for s in strategies:
+        ks = [k for k in keys if k[0] == s]
+        if not ks:
+            continue
+        n = len(ks)
+        fa = sum(failed(a[k]) for k in ks)
+        fb = sum(failed(b[k]) for k in ks)
+        only_a = sum(failed(a[k]) and not failed(b[k]) for k in ks)
+        only_b = sum(failed(b[k]) and not failed(a[k]) for k in ks)
+        falls = [sum(x[k]["outcome"] == "fall" for k in ks) for x in (a, b)]
+        cols = [sum(x[k]["outcome"] == "collision" for k in ks) for x in (a, b)]
+        vel = [median([num(x[k]["collision_robot_velocity"]) for k in ks if x[k]["outcome"] == "collision"])
+               for x in (a, b)]
+        ct = [median([num(x[k]["cycle_time_median_us"]) for k in ks if x[k]["cycle_time_median_us"]], "{:.0f}")
+              for x in (a, b)]
+        print(f"| {s} | {n} | {fa} = {pct_interval(fa, n)} | {fb} = {pct_interval(fb, n)} | {falls[0]} / {falls[1]} "
+              f"| {cols[0]} / {cols[1]} | {only_a} | {only_b} | {mcnemar_exact(only_a, only_b):.2g} | {vel[0]} / {vel[1]} "
+              f"| {ct[0]} / {ct[1]} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
