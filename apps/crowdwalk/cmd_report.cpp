@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "crowdwalk/core/error.hpp"
 #include "crowdwalk/core/files.hpp"
+#include "crowdwalk/eval/columns.hpp"
 #include "crowdwalk/eval/journal.hpp"
 #include "crowdwalk/eval/manifest.hpp"
 #include "crowdwalk/eval/report.hpp"
@@ -109,6 +110,7 @@ void run_report(const ReportOptions& o) {
   const fs::path report = dir / "report";
   create_output_folder(report);
   write_file_atomically(report / "cells.csv", eval::cells_csv_text(eval::summarize_cells(rows)));
+  write_file_atomically(report / "columns.json", eval::columns_json());  // plots.py's settings and labels
   write_file_atomically(report / "paired.csv", eval::paired_csv_text(eval::compare_strategies(rows)));
   std::vector<std::string> plots;
   std::string problem;

@@ -5,6 +5,8 @@ draws). Called by `crowdwalk report DIR`; by hand:
 
     /usr/bin/python3 scripts/report/plots.py --runs DIR/runs.csv --cells DIR/report/cells.csv --out DIR/report
 
+(the settings columns and their labels from DIR/report/columns.json, `crowdwalk columns`).
+
 Writes PNG + SVG pairs into --out and prints the PNG names (relative to --out), one per line.
 Figures:
   fig4_<panel>      failure rate and median anticipation time against R per (H, crowd speed),
@@ -19,6 +21,7 @@ Needs numpy and matplotlib (Debian: python3-numpy, python3-matplotlib).
 """
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -30,18 +33,20 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 REFERENCE_SPEED = 0.5  # ċˣ_ref of eq. (12) [m/s]
-SETTINGS = ["strategy", "horizon", "fov_radius", "crowd_speed", "crowd_size", "position_error",
-            "velocity_error", "error_model", "d0", "collision_d0", "crowd_model", "sees_robot", "duration"]
-# Plain labels: the combining accents of ṁ̃ do not render in matplotlib's default font.
-LABELS = {"strategy": "strategy", "horizon": "H [s]", "fov_radius": "R [m]", "crowd_speed": "crowd speed [m/s]",
-          "crowd_size": "M", "position_error": "position error bound [m]",
-          "velocity_error": "velocity error bound [m/s]", "error_model": "error model", "d0": "d0 [m]",
-          "collision_d0": "collision d0 [m]", "crowd_model": "crowd model", "sees_robot": "sees robot",
-          "duration": "duration [s]"}
+# The settings columns and their plain labels (the combining accents of ṁ̃ do not render in
+# matplotlib's default font): from the machine-readable column list (`crowdwalk columns`, written
+# as columns.json beside cells.csv by `crowdwalk report`), read in main().
+SETTINGS = []
+LABELS = {}
 
 plt.rcParams["svg.hashsalt"] = "crowdwalk"  # reproducible SVG ids
 plt.rcParams["figure.dpi"] = 100
 plt.rcParams["font.size"] = 9
+
+
+def read_csv_header(path):
+    with open(path, newline="") as f:
+        return next(csv.reader(f), [])
 
 
 def read_csv(path):
@@ -250,9 +255,16 @@ def main():
     parser.add_argument("--cells", required=True, help="cells.csv written by crowdwalk report")
     parser.add_argument("--out", required=True, help="folder of the figures")
     parser.add_argument("--mark", help="text written across every figure (crowdwalk report --allow-fake)")
+    parser.add_argument("--columns", help="the column list (`crowdwalk columns`) [default: columns.json beside --cells]")
     args = parser.parse_args()
     global MARK
     MARK = args.mark
+    columns = args.columns or os.path.join(os.path.dirname(args.cells), "columns.json")
+    with open(columns, encoding="utf-8") as f:
+        declared = json.load(f)["settings"]
+    cell_columns = set(read_csv_header(args.cells))
+    SETTINGS[:] = [s["name"] for s in declared if s["name"] in cell_columns]
+    LABELS.update({s["name"]: s["plot_label"] for s in declared})
     runs = read_csv(args.runs)
     cells = read_csv(args.cells)
     os.makedirs(args.out, exist_ok=True)

@@ -16,7 +16,7 @@ add_custom_target(crowdwalk_version
 
 crowdwalk_add_module(eval
   SOURCES sha256.cpp statistics.cpp run_spec.cpp run_record.cpp run_row.cpp sweep_spec.cpp grid.cpp journal.cpp
-          manifest.cpp sweep.cpp merge.cpp fake_runner.cpp report.cpp sim_runner.cpp columns.cpp "${_version_cpp}"
+          manifest.cpp sweep.cpp merge.cpp fake_runner.cpp report.cpp cells.cpp sim_runner.cpp columns.cpp "${_version_cpp}"
   DEPENDS crowdwalk::sim crowdwalk::crowd crowdwalk::strategies
   PRIVATE_DEPENDS yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(crowdwalk_eval PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

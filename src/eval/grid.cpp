@@ -1,5 +1,7 @@
 #include "crowdwalk/eval/grid.hpp"
 
+#include <algorithm>
+#include <functional>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -13,56 +15,70 @@ std::string crowd_set_folder(const CrowdSetKey& key) {
   return "crowds/size-" + std::to_string(key.crowd_size) + "_speed-" + text::number(key.crowd_speed);
 }
 
+namespace {
+
+// One loop of the grid: its number of values and what value i sets in a run's settings.
+struct Loop {
+  std::size_t size;
+  std::function<void(RunSpec&, std::size_t)> set;
+};
+
+// The loops of grid_keys(), outermost first, from the declarations (CROWDWALK_RUN_SETTINGS).
+#define CROWDWALK_GRID_LOOP(name, type, value, unit, role, kind, label, plot, meaning) CROWDWALK_GRID_LOOP_##role(name)
+#define CROWDWALK_GRID_LOOP_AXIS(name) \
+  loops.push_back({g.name.size(), [&g](RunSpec& s, std::size_t i) { s.name = g.name[i]; }});
+#define CROWDWALK_GRID_LOOP_kAxis CROWDWALK_GRID_LOOP_AXIS
+#define CROWDWALK_GRID_LOOP_kRequiredAxis CROWDWALK_GRID_LOOP_AXIS
+// Without its axis, the run's d0 (set by an outer loop).
+#define CROWDWALK_GRID_LOOP_kAxisOrD0(name)                                                 \
+  loops.push_back({std::max<std::size_t>(1, g.name.size()),                                 \
+                   [&g](RunSpec& s, std::size_t i) { s.name = g.name.empty() ? s.d0 : g.name[i]; }});
+#define CROWDWALK_GRID_LOOP_kUncertainty(name)                                             \
+  loops.push_back({g.uncertainty.size(), [&g](RunSpec& s, std::size_t i) {               \
+                     s.position_error = g.uncertainty[i].position_error;                  \
+                     s.velocity_error = g.uncertainty[i].velocity_error;                  \
+                   }});
+#define CROWDWALK_GRID_LOOP_kUncertaintyPart(name)
+#define CROWDWALK_GRID_LOOP_kCrowd(name)
+#define CROWDWALK_GRID_LOOP_kSweep(name)
+
+std::vector<Loop> grid_loops(const SweepGrid& g) {
+  std::vector<Loop> loops;
+  CROWDWALK_RUN_SETTINGS(CROWDWALK_GRID_LOOP)
+  return loops;
+}
+
+}  // namespace
+
 std::vector<PlannedRun> expand_grid(const SweepSpec& spec) {
-  const SweepGrid& g = spec.grid;
   std::vector<std::uint64_t> crowd_seeds;
   for (Index k = 0; k < spec.crowds; ++k) crowd_seeds.push_back(crowd::crowd_set_seed(spec.seed, k));
+  const std::vector<Loop> loops = grid_loops(spec.grid);
   std::vector<PlannedRun> runs;
   runs.reserve(static_cast<std::size_t>(spec.num_runs()));
-  for (const auto& strategy : g.strategy) {
-    for (const double horizon : g.horizon) {
-      for (const double fov : g.fov_radius) {
-        for (const double speed : g.crowd_speed) {
-          for (const Index size : g.crowd_size) {
-            for (const auto& u : g.uncertainty) {
-              for (const auto& model : g.error_model) {
-              for (const double d0 : g.d0) {
-              // No collision_d0 axis: the collision test uses each run's d0.
-              const std::vector<double> collision = g.collision_d0.empty() ? std::vector<double>{d0} : g.collision_d0;
-              for (const double collision_d0 : collision) {
-              for (const std::string& crowd_model : g.crowd_model) {
-              for (const bool sees_robot : g.sees_robot) {
-                for (Index k = 0; k < spec.crowds; ++k) {
-                  PlannedRun r;
-                  r.index = static_cast<Index>(runs.size());
-                  r.spec.strategy = strategy;
-                  r.spec.horizon = horizon;
-                  r.spec.fov_radius = fov;
-                  r.spec.crowd_speed = speed;
-                  r.spec.crowd_size = size;
-                  r.spec.position_error = u.position_error;
-                  r.spec.velocity_error = u.velocity_error;
-                  r.spec.error_model = model;
-                  r.spec.d0 = d0;
-                  r.spec.collision_d0 = collision_d0;
-                  r.spec.crowd_model = crowd_model;
-                  r.spec.sees_robot = sees_robot;
-                  r.spec.crowd_index = k;
-                  r.spec.crowd_seed = crowd_seeds[static_cast<std::size_t>(k)];
-                  r.spec.run_seed = run_seed_for_crowd(r.spec.crowd_seed);
-                  r.spec.duration = spec.duration;
-                  r.id = run_id(r.spec);
-                  runs.push_back(std::move(r));
-                }
-              }
-              }
-              }
-              }
-              }
-            }
-          }
-        }
+  std::vector<std::size_t> at(loops.size(), 0);  // the value of each loop, the last one fastest
+  const bool empty = std::any_of(loops.begin(), loops.end(), [](const Loop& l) { return l.size == 0; });
+  for (bool more = !empty; more;) {
+    RunSpec cell;
+    for (std::size_t j = 0; j < loops.size(); ++j) loops[j].set(cell, at[j]);  // outermost first: d0 before collision_d0
+    for (Index k = 0; k < spec.crowds; ++k) {
+      PlannedRun r;
+      r.index = static_cast<Index>(runs.size());
+      r.spec = cell;
+      r.spec.crowd_index = k;
+      r.spec.crowd_seed = crowd_seeds[static_cast<std::size_t>(k)];
+      r.spec.run_seed = run_seed_for_crowd(r.spec.crowd_seed);
+      r.spec.duration = spec.duration;
+      r.id = run_id(r.spec);
+      runs.push_back(std::move(r));
+    }
+    more = false;
+    for (std::size_t j = loops.size(); j-- > 0;) {
+      if (++at[j] < loops[j].size) {
+        more = true;
+        break;
       }
+      at[j] = 0;
     }
   }
   std::unordered_set<std::string> ids;

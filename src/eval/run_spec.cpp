@@ -8,6 +8,38 @@
 
 namespace crowdwalk::eval {
 
+namespace {
+template <class T>
+constexpr const char* setting_type() {
+  if constexpr (std::is_same_v<T, std::string>) {
+    return "text";
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return "true/false";
+  } else if constexpr (std::is_same_v<T, double>) {
+    return "number";
+  } else {
+    return "integer";
+  }
+}
+}  // namespace
+
+const std::vector<SettingInfo>& RunSpec::settings() {
+  static const std::vector<SettingInfo> list{
+#define CROWDWALK_RUN_SETTING_INFO(name, type, value, unit, role, kind, label, plot, meaning) \
+  SettingInfo{#name, setting_type<type>(), unit, SettingRole::role, ValueKind::kind, label, plot, meaning},
+      CROWDWALK_RUN_SETTINGS(CROWDWALK_RUN_SETTING_INFO)
+#undef CROWDWALK_RUN_SETTING_INFO
+  };
+  return list;
+}
+
+const SettingInfo* find_setting(std::string_view name) {
+  for (const SettingInfo& s : RunSpec::settings()) {
+    if (name == s.name) return &s;
+  }
+  return nullptr;
+}
+
 std::string canonical_text(const RunSpec& spec) {
   std::string out;
   spec.visit([&](const char* name, const auto& field) {

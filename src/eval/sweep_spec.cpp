@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include "crowdwalk/core/error.hpp"
@@ -27,10 +28,6 @@ constexpr Index kMaxRuns = 1'000'000;  // each run is a RunSpec in memory (doc/r
 constexpr Index kMaxCrowds = 1'000'000;
 
 const std::vector<std::string> kTopKeys{"name", "description", "seed", "crowds", "duration", "scenario", "crowd", "grid"};
-const std::vector<std::string> kGridKeys{"strategy",       "horizon",        "fov_radius", "crowd_speed",
-                                         "crowd_size",     "uncertainty",    "position_error",
-                                         "velocity_error", "error_model",   "d0",         "collision_d0",
-                                         "crowd_model",    "sees_robot"};
 // The CrowdSettings fields that the grid sets, not the `crowd` section.
 const std::vector<std::string> kGridCrowdFields{"size", "crowd_speed", "min_initial_distance"};
 
@@ -62,6 +59,13 @@ std::optional<double> yaml_number(const YAML::Node& node) {
   if (s == "-.inf" || s == "-.Inf" || s == "-.INF") return -HUGE_VAL;
   return text::parse_double(s);
 }
+
+// "a non-empty list of <plural>" (a required axis not given).
+std::string plural(ValueKind kind) { return kind == ValueKind::kStrategy ? "strategies" : "values"; }
+
+bool positive(double v) { return v > 0.0; }  // +inf allowed
+bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+bool nonnegative_finite(double v) { return std::isfinite(v) && v >= 0.0; }
 
 class Parser {
  public:
@@ -265,6 +269,49 @@ class Parser {
     return out;
   }
 
+  // The values of one grid axis, read and checked as its declaration says (its ValueKind).
+  template <class T>
+  std::vector<T> values(const YAML::Node& node, const std::string& key, ValueKind kind, const std::string& unit) const {
+    const std::string in_unit = unit.empty() ? std::string() : " [" + unit + "]";
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (kind == ValueKind::kStrategy) return strategies(node, key);
+      if (kind == ValueKind::kErrorModel) return error_models(node, key);
+      if (kind == ValueKind::kCrowdModel) return crowd_models(node, key);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      if (kind == ValueKind::kFlag) return flags(node, key);
+    } else if constexpr (std::is_same_v<T, Index>) {
+      if (kind == ValueKind::kCount) return sizes(node, key);
+    } else if constexpr (std::is_same_v<T, double>) {
+      if (kind == ValueKind::kPositive) return numbers(node, key, "a number > 0" + in_unit, positive_finite);
+      if (kind == ValueKind::kPositiveOrInfinite) return numbers(node, key, "a number > 0" + in_unit + " (or .inf)", positive);
+      if (kind == ValueKind::kNonNegative) return numbers(node, key, "a number >= 0" + in_unit, nonnegative_finite);
+    }
+    throw std::logic_error("sweep parser: no parser for the value kind of " + key);
+  }
+
+  // grid.uncertainty (a list of pairs), or the product grid.position_error × grid.velocity_error.
+  void uncertainty(const YAML::Node& grid, SweepGrid& g) const {
+    const SettingInfo& pe = *find_setting("position_error");
+    const SettingInfo& ve = *find_setting("velocity_error");
+    const bool product = grid[pe.name].IsDefined() || grid[ve.name].IsDefined();
+    if (grid["uncertainty"].IsDefined()) {
+      if (product) {
+        fail(std::string("grid.uncertainty: expected either grid.uncertainty (a list of pairs) or ") +
+             "grid.position_error and grid.velocity_error (their product), got both");
+      }
+      g.uncertainty = pairs(grid["uncertainty"], "grid.uncertainty");
+    } else if (product) {
+      std::vector<double> position{0.0};
+      std::vector<double> velocity{0.0};
+      if (grid[pe.name].IsDefined()) position = values<double>(grid[pe.name], std::string("grid.") + pe.name, pe.kind, pe.unit);
+      if (grid[ve.name].IsDefined()) velocity = values<double>(grid[ve.name], std::string("grid.") + ve.name, ve.kind, ve.unit);
+      g.uncertainty.clear();
+      for (const double p : position) {
+        for (const double v : velocity) g.uncertainty.push_back({p, v});
+      }
+    }
+  }
+
   void crowd_section(const YAML::Node& node, crowd::CrowdSettings& settings) const {
     if (!node.IsMap()) fail("crowd: expected a map of crowd generator settings, got " + describe(node));
     std::vector<std::string> names;
@@ -318,25 +365,64 @@ class Parser {
   std::string source_;
 };
 
-bool positive(double v) { return v > 0.0; }  // +inf allowed
-bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
-bool nonnegative_finite(double v) { return std::isfinite(v) && v >= 0.0; }
 
 }  // namespace
 
+// The grid's keys per role: the loops' (grid_keys) and the accepted ones (the pair's parts too).
+#define CROWDWALK_GRID_KEY(name, type, value, unit, role, kind, label, plot, meaning) CROWDWALK_GRID_KEY_##role(name)
+#define CROWDWALK_GRID_KEY_kAxis(name) keys.emplace_back(#name);
+#define CROWDWALK_GRID_KEY_kRequiredAxis(name) keys.emplace_back(#name);
+#define CROWDWALK_GRID_KEY_kAxisOrD0(name) keys.emplace_back(#name);
+#define CROWDWALK_GRID_KEY_kUncertainty(name) keys.emplace_back("uncertainty");
+#define CROWDWALK_GRID_KEY_kUncertaintyPart(name)
+#define CROWDWALK_GRID_KEY_kCrowd(name)
+#define CROWDWALK_GRID_KEY_kSweep(name)
+
 const std::vector<std::string>& grid_keys() {
-  static const std::vector<std::string> keys{"strategy",    "horizon",    "fov_radius",  "crowd_speed",
-                                             "crowd_size",  "uncertainty", "error_model", "d0",          "collision_d0",
-                                             "crowd_model", "sees_robot"};
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> keys;
+    CROWDWALK_RUN_SETTINGS(CROWDWALK_GRID_KEY)
+    return keys;
+  }();
   return keys;
 }
 
+namespace {
+
+// Every key a sweep file's grid may hold: the loops', and position_error, velocity_error after uncertainty.
+const std::vector<std::string>& accepted_grid_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> keys;
+    for (const SettingInfo& s : RunSpec::settings()) {
+      if (s.role == SettingRole::kUncertainty) keys.emplace_back("uncertainty");
+      if (s.role != SettingRole::kCrowd && s.role != SettingRole::kSweep) keys.emplace_back(s.name);
+    }
+    return keys;
+  }();
+  return keys;
+}
+
+}  // namespace
+
+#define CROWDWALK_GRID_SIZE(name, type, value, unit, role, kind, label, plot, meaning) CROWDWALK_GRID_SIZE_##role(name)
+#define CROWDWALK_GRID_SIZE_kAxis(name) n.push_back(g.name.size());
+#define CROWDWALK_GRID_SIZE_kRequiredAxis(name) n.push_back(g.name.size());
+#define CROWDWALK_GRID_SIZE_kAxisOrD0(name) n.push_back(std::max<std::size_t>(1, g.name.size()));
+#define CROWDWALK_GRID_SIZE_kUncertainty(name) n.push_back(g.uncertainty.size());
+#define CROWDWALK_GRID_SIZE_kUncertaintyPart(name)
+#define CROWDWALK_GRID_SIZE_kCrowd(name)
+#define CROWDWALK_GRID_SIZE_kSweep(name)
+
+std::vector<std::size_t> grid_sizes(const SweepGrid& g) {
+  std::vector<std::size_t> n;
+  CROWDWALK_RUN_SETTINGS(CROWDWALK_GRID_SIZE)
+  return n;
+}
+
 Index SweepSpec::num_runs() const {
-  return static_cast<Index>(grid.strategy.size() * grid.horizon.size() * grid.fov_radius.size() *
-                            grid.crowd_speed.size() * grid.crowd_size.size() * grid.uncertainty.size() *
-                            grid.error_model.size() * grid.d0.size() * std::max<std::size_t>(1, grid.collision_d0.size()) *
-                            grid.crowd_model.size() * grid.sees_robot.size()) *
-         crowds;
+  Index runs = crowds;
+  for (const std::size_t n : grid_sizes(grid)) runs *= static_cast<Index>(n);
+  return runs;
 }
 
 crowd::CrowdSettings SweepSpec::crowd_settings(Index crowd_size, double crowd_speed) const {
@@ -397,46 +483,24 @@ SweepSpec parse_sweep(std::string_view file_text, std::string_view source_name) 
   const YAML::Node grid = root["grid"];
   if (!grid.IsDefined() || grid.IsNull()) p.fail("grid: expected a map with at least grid.strategy, got nothing");
   if (!grid.IsMap()) p.fail("grid: expected a map with at least grid.strategy, got " + describe(grid));
-  p.check_keys(grid, "grid.", kGridKeys);
+  p.check_keys(grid, "grid.", accepted_grid_keys());
   SweepGrid& g = spec.grid;
-  if (!grid["strategy"].IsDefined()) p.fail("grid.strategy: expected a non-empty list of strategies, got nothing");
-  g.strategy = p.strategies(grid["strategy"], "grid.strategy");
-  if (grid["horizon"].IsDefined()) g.horizon = p.numbers(grid["horizon"], "grid.horizon", "a number > 0 [s]", positive_finite);
-  if (grid["fov_radius"].IsDefined()) {
-    g.fov_radius = p.numbers(grid["fov_radius"], "grid.fov_radius", "a number > 0 [m] (or .inf)", positive);
-  }
-  if (grid["crowd_speed"].IsDefined()) {
-    g.crowd_speed = p.numbers(grid["crowd_speed"], "grid.crowd_speed", "a number >= 0 [m/s]", nonnegative_finite);
-  }
-  if (grid["crowd_size"].IsDefined()) g.crowd_size = p.sizes(grid["crowd_size"], "grid.crowd_size");
-  const bool product = grid["position_error"].IsDefined() || grid["velocity_error"].IsDefined();
-  if (grid["uncertainty"].IsDefined()) {
-    if (product) {
-      p.fail(std::string("grid.uncertainty: expected either grid.uncertainty (a list of pairs) or ") +
-             "grid.position_error and grid.velocity_error (their product), got both");
-    }
-    g.uncertainty = p.pairs(grid["uncertainty"], "grid.uncertainty");
-  } else if (product) {
-    std::vector<double> position{0.0};
-    std::vector<double> velocity{0.0};
-    if (grid["position_error"].IsDefined()) {
-      position = p.numbers(grid["position_error"], "grid.position_error", "a number >= 0 [m]", nonnegative_finite);
-    }
-    if (grid["velocity_error"].IsDefined()) {
-      velocity = p.numbers(grid["velocity_error"], "grid.velocity_error", "a number >= 0 [m/s]", nonnegative_finite);
-    }
-    g.uncertainty.clear();
-    for (const double pe : position) {
-      for (const double ve : velocity) g.uncertainty.push_back({pe, ve});
-    }
-  }
-  if (grid["error_model"].IsDefined()) g.error_model = p.error_models(grid["error_model"], "grid.error_model");
-  if (grid["d0"].IsDefined()) g.d0 = p.numbers(grid["d0"], "grid.d0", "a number > 0 [m]", positive_finite);
-  if (grid["collision_d0"].IsDefined()) {
-    g.collision_d0 = p.numbers(grid["collision_d0"], "grid.collision_d0", "a number > 0 [m]", positive_finite);
-  }
-  if (grid["crowd_model"].IsDefined()) g.crowd_model = p.crowd_models(grid["crowd_model"], "grid.crowd_model");
-  if (grid["sees_robot"].IsDefined()) g.sees_robot = p.flags(grid["sees_robot"], "grid.sees_robot");
+  // Each axis as declared (CROWDWALK_RUN_SETTINGS): its key, its parser, its default.
+#define CROWDWALK_GRID_PARSE(name, type, value, unit, role, kind, label, plot, meaning) \
+  CROWDWALK_GRID_PARSE_##role(name, type, kind, unit)
+#define CROWDWALK_GRID_PARSE_AXIS(name, type, kind, unit) \
+  if (grid[#name].IsDefined()) g.name = p.values<type>(grid[#name], "grid." #name, ValueKind::kind, unit);
+#define CROWDWALK_GRID_PARSE_kAxis CROWDWALK_GRID_PARSE_AXIS
+#define CROWDWALK_GRID_PARSE_kAxisOrD0 CROWDWALK_GRID_PARSE_AXIS
+#define CROWDWALK_GRID_PARSE_kRequiredAxis(name, type, kind, unit)                                                   \
+  if (!grid[#name].IsDefined()) p.fail("grid." #name ": expected a non-empty list of " + plural(ValueKind::kind) + \
+                                       ", got nothing");                                                            \
+  CROWDWALK_GRID_PARSE_AXIS(name, type, kind, unit)
+#define CROWDWALK_GRID_PARSE_kUncertainty(name, type, kind, unit) p.uncertainty(grid, g);
+#define CROWDWALK_GRID_PARSE_kUncertaintyPart(name, type, kind, unit)
+#define CROWDWALK_GRID_PARSE_kCrowd(name, type, kind, unit)
+#define CROWDWALK_GRID_PARSE_kSweep(name, type, kind, unit)
+  CROWDWALK_RUN_SETTINGS(CROWDWALK_GRID_PARSE)
 
   // Every crowd set's generator settings must be valid (CrowdSettings::validate).
   for (const Index m : g.crowd_size) {
@@ -450,12 +514,7 @@ SweepSpec parse_sweep(std::string_view file_text, std::string_view source_name) 
   }
   // The count, without overflow.
   double runs = static_cast<double>(spec.crowds);
-  for (const std::size_t n : {g.strategy.size(), g.horizon.size(), g.fov_radius.size(), g.crowd_speed.size(),
-                              g.crowd_size.size(), g.uncertainty.size(), g.error_model.size(), g.d0.size(),
-                              std::max<std::size_t>(1, g.collision_d0.size()), g.crowd_model.size(),
-                              g.sees_robot.size()}) {
-    runs *= static_cast<double>(n);
-  }
+  for (const std::size_t n : grid_sizes(g)) runs *= static_cast<double>(n);
   if (runs > static_cast<double>(kMaxRuns)) {
     p.fail("grid: expected at most " + std::to_string(kMaxRuns) + " runs, got " + text::number(runs));
   }

@@ -146,3 +146,29 @@ TEST(Grid, Shards) {
 
 }  // namespace
 }  // namespace crowdwalk::eval
+
+namespace crowdwalk::eval {
+namespace {
+
+// The loops, outermost first, as declared (CROWDWALK_RUN_SETTINGS): their keys, their sizes and
+// the number of runs they make.
+TEST(Grid, KeysAndSizesFollowTheDeclarations) {
+  EXPECT_EQ(grid_keys(), (std::vector<std::string>{"strategy", "horizon", "fov_radius", "crowd_speed", "crowd_size",
+                                                   "uncertainty", "error_model", "d0", "collision_d0", "crowd_model",
+                                                   "sees_robot"}));
+  const SweepSpec sweep = parse_sweep(R"(
+crowds: 2
+grid:
+  strategy: [emergency-stop, relaxed-all]
+  horizon: [1, 1.8, 2.5]
+  position_error: [0, 0.1]
+  velocity_error: [0, 0.05]
+  sees_robot: [true, false]
+)", "k.yaml");
+  EXPECT_EQ(grid_sizes(sweep.grid), (std::vector<std::size_t>{2, 3, 1, 1, 1, 4, 1, 1, 1, 1, 2}));
+  EXPECT_EQ(expand_grid(sweep).size(), 2u * 3u * 4u * 2u * 2u);
+  EXPECT_EQ(sweep.num_runs(), 96);
+}
+
+}  // namespace
+}  // namespace crowdwalk::eval

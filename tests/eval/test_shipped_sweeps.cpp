@@ -83,6 +83,63 @@ TEST(SimRunner, RunScenarioSetsThePlanningAndTheCollisionDistance) {
   }
 }
 
+// The run ids of the shipped sweeps, as the grid wrote them before the axes were one table
+// (crowdwalk f40fd51, `crowdwalk sweep FILE --shard 0/97` and 0/13, runs.csv): the same runs at
+// the same places with the same ids.
+TEST(ShippedSweeps, RunIdsArePinned) {
+  const struct {
+    const char* file;
+    std::size_t index;
+    const char* id;
+  } cases[] = {
+      {"paper-tables.yaml", 0, "c845e781a88f051d"},        {"paper-tables.yaml", 104, "4dac59f8520f7cd4"},
+      {"paper-tables.yaml", 291, "792d2e6f5d603271"},      {"crowd-models.yaml", 291, "c32ac8d3f4bbc120"},
+      {"crowd-models.yaml", 507, "988eea145fe216fb"},      {"fidelity/s1-error-model.yaml", 0, "fd33aced5ab94c40"},
+      {"d0-sensitivity.yaml", 0, "9b8bae90af789a79"},      {"d0-sensitivity.yaml", 291, "86fef7d06f887156"},
+      {"fidelity/s3-dmax-fig4-04.yaml", 291, "a44f62543601763b"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(std::string(c.file) + " run " + std::to_string(c.index));
+    const std::vector<PlannedRun> runs = expand_grid(load_sweep(shipped(c.file)));
+    ASSERT_LT(c.index, runs.size());
+    EXPECT_EQ(runs[c.index].id, c.id);
+    EXPECT_EQ(runs[c.index].index, static_cast<Index>(c.index));
+  }
+}
+
+// Every axis at a value other than its default, in the order of the loops: the canonical text
+// has each in its place (CanonicalTextAndIdAreGolden pins the text's form and its hash).
+TEST(ShippedSweeps, EveryAxisReachesItsColumn) {
+  const SweepSpec sweep = parse_sweep(R"(
+seed: 7
+crowds: 2
+duration: 5
+grid:
+  strategy: [relaxed-all]
+  horizon: [2]
+  fov_radius: [.inf]
+  crowd_speed: [1]
+  crowd_size: [8]
+  uncertainty: [[0.15, 0.05]]
+  error_model: [tracked]
+  d0: [0.4]
+  collision_d0: [0.3, 0.45]
+  crowd_model: [social-force]
+  sees_robot: [false]
+)", "a.yaml");
+  const std::vector<PlannedRun> runs = expand_grid(sweep);
+  ASSERT_EQ(runs.size(), 4u);
+  const RunSpec& r = runs[3].spec;
+  EXPECT_EQ(canonical_text(r), "strategy=relaxed-all;horizon=2;fov_radius=inf;crowd_speed=1;crowd_size=8;"
+                               "position_error=0.15;velocity_error=0.05;error_model=tracked;d0=0.4;collision_d0=0.45;"
+                               "crowd_model=social-force;sees_robot=false;crowd_index=1;crowd_seed=" +
+                                   std::to_string(r.crowd_seed) + ";run_seed=" + std::to_string(r.run_seed) +
+                                   ";duration=5");
+  EXPECT_EQ(runs[1].spec.collision_d0, 0.3);  // the crowd innermost, then collision_d0
+  EXPECT_EQ(runs[1].spec.crowd_index, 1);
+  EXPECT_EQ(runs[2].spec.crowd_index, 0);
+}
+
 TEST(ShippedSweeps, SmokeSweepIsSmall) {
   const SweepSpec spec = load_sweep(shipped("smoke-sweep.yaml"));
   EXPECT_GT(expand_grid(spec).size(), 0u);

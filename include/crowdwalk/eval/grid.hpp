@@ -26,9 +26,9 @@ struct PlannedRun {
   RunSpec spec;
 };
 
-/// Every run of the sweep, in the canonical order: nested loops over strategy, horizon,
-/// fov_radius, crowd_speed, crowd_size, uncertainty, error_model, d0, collision_d0, crowd_model,
-/// sees_robot (outermost first, each in file order; without a collision_d0 axis it is the run's d0),
+/// Every run of the sweep, in the canonical order: nested loops over the grid's axes in the order
+/// of their declaration (grid_keys(), outermost first, each in file order; without a collision_d0
+/// axis it is the run's d0),
 /// then the crowd index 0..crowds−1 innermost. crowd_seed = crowd::crowd_set_seed(seed, k) (the
 /// same k-th seed for every set), run_seed = run_seed_for_crowd(crowd_seed). Throws std::logic_error
 /// if two runs had the same id (impossible for a validated sweep).

@@ -1,31 +1,116 @@
-// The settings of one run of a sweep: a strategy, a controller horizon, a field of view, a crowd
-// (its set and index), perception errors, d0 and the seeds. A run is a pure function of these.
+// The settings of one run of a sweep, declared once. CROWDWALK_RUN_SETTINGS is the one table of
+// the sweep axes and the other per-run settings (name, type, default, unit, role in the sweep, how
+// a grid value is read, labels, meaning). It makes RunSpec, whose fields in this order are the
+// runs.csv settings columns and the canonical text hashed into the run id; SweepGrid (one list
+// of values per axis, sweep_spec.hpp), the sweep file's grid keys and the parser of each
+// (sweep_spec.cpp), the nested loops of expand_grid (grid.cpp, outermost first in this order),
+// the report's labels and the machine-readable column list (`crowdwalk columns`) that
+// scripts/report/plots.py and doc/runs-columns.md take the settings from. A run is a pure
+// function of these.
+//
+// To add a sweep axis: one X(...) line below (at the place of its loop and of its runs.csv
+// column), and what it sets in the run's scenario (eval::run_scenario, sim_runner.cpp). The run
+// ids of the existing sweeps change then, since every field is hashed.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "crowdwalk/core/types.hpp"
 
 namespace crowdwalk::eval {
 
+/// What a setting is in a sweep file.
+enum class SettingRole : std::uint8_t {
+  kAxis,             ///< grid.<name>: a list of values (default: the RunSpec default alone); one loop
+  kRequiredAxis,     ///< the same, and the sweep file must give it
+  kAxisOrD0,         ///< grid.<name>; without it each run takes its d0
+  kUncertainty,      ///< first of the pair of grid.uncertainty (or the product grid.position_error × grid.velocity_error); one loop for the pair
+  kUncertaintyPart,  ///< second of that pair, set by the same loop
+  kCrowd,            ///< set per stored crowd by expand_grid (the innermost loop), not a grid key
+  kSweep,            ///< the sweep file's own top-level setting, not a grid key
+};
+
+/// How a grid value is read and checked (sweep_spec.cpp, one parser per kind; its message).
+enum class ValueKind : std::uint8_t {
+  kStrategy,            ///< a registered strategy name
+  kErrorModel,          ///< a perception.error_model name
+  kCrowdModel,          ///< a crowd.model name that runs on stored crowds (not replay)
+  kFlag,                ///< true or false
+  kCount,               ///< an integer in [1, crowd::kMaxPeople]
+  kPositive,            ///< a finite number > 0
+  kPositiveOrInfinite,  ///< a number > 0, .inf allowed
+  kNonNegative,         ///< a finite number >= 0
+  kIndex,               ///< an integer >= 0 (not read from a grid)
+  kSeed,                ///< an unsigned 64-bit integer (not read from a grid)
+};
+
+/// X(name, C++ type, default, unit, role, value kind, report label, plot label, meaning). The order is the
+/// order of the runs.csv settings columns, of the canonical text (the run id) and of the grid's
+/// loops (outermost first).
+#define CROWDWALK_RUN_SETTINGS(X) \
+  X(strategy, std::string, "emergency-stop", "", kRequiredAxis, kStrategy, "strategy", "strategy", \
+    "the safe-navigation strategy: `emergency-stop`, `deferrable-stop`, `relaxed-collisions`, `relaxed-all` " \
+    "(formulation §5)") \
+  X(horizon, double, 1.8, "s", kAxis, kPositive, "H [s]", "H [s]", \
+    "H, the preview horizon of the controller (N = H/T samples, T = 0.1 s)") \
+  X(fov_radius, double, 4.0, "m", kAxis, kPositiveOrInfinite, "R [m]", "R [m]", \
+    "R, the field of view: people within R of the robot's CoM are perceived (`inf`: everybody)") \
+  X(crowd_speed, double, 0.5, "m/s", kAxis, kNonNegative, "ṁˣ [m/s]", "crowd speed [m/s]", \
+    "ṁˣ: every person walks toward −x at this speed (the crowd set's)") \
+  X(crowd_size, Index, 16, "", kAxis, kCount, "M", "M", \
+    "M, number of people (the crowd set's)") \
+  X(position_error, double, 0.0, "m", kUncertainty, kNonNegative, "‖m̃‖ [m]", "position error bound [m]", \
+    "‖m̃‖, bound of the perception error on positions, eq. (8)–(9)") \
+  X(velocity_error, double, 0.0, "m/s", kUncertaintyPart, kNonNegative, "‖ṁ̃‖ [m/s]", "velocity error bound [m/s]", \
+    "‖ṁ̃‖, bound of the perception error on velocities") \
+  X(error_model, std::string, "exact", "", kAxis, kErrorModel, "error model", "error model", \
+    "`perception.error_model`: how the estimates err within the bounds, `redrawn` (a new error every cycle), " \
+    "`persistent` (one error per person, kept), `exact` (the true state; the bounds only inflate eq. 9), " \
+    "`tracked` (an α-β filter of noisy measurements, with the bound it reports); doc/crowd.md §5") \
+  X(d0, double, 0.5, "m", kAxis, kPositive, "d0 [m]", "d0 [m]", \
+    "the planning distance of eq. (9), `strategy.min_separation`: the collision rows keep the robot this far " \
+    "(plus the error bounds) from every person") \
+  X(collision_d0, double, 0.5, "m", kAxisOrD0, kPositive, "collision d0 [m]", "collision d0 [m]", \
+    "the distance of the collision test (`simulation.collision_distance`): a run fails by collision when a true " \
+    "robot–person distance falls below it (minus the 1 mm tolerance); the sweep's `collision_d0` axis, or the " \
+    "run's `d0` without it") \
+  X(crowd_model, std::string, "constant-velocity", "", kAxis, kCrowdModel, "crowd model", "crowd model", \
+    "crowd.model of the run: `constant-velocity` (the paper's), `orca`, `social-force` (doc/crowd.md §9)") \
+  X(sees_robot, bool, true, "", kAxis, kFlag, "sees robot", "sees robot", \
+    "crowd.sees_robot: reactive people avoid the robot (1) or ignore it (0); constant-velocity people never react") \
+  X(crowd_index, Index, 0, "", kCrowd, kIndex, "crowd", "crowd", \
+    "k: the run's crowd is `crowds/size-<M>_speed-<ṁˣ>/crowd-<k>.csv` of the sweep folder") \
+  X(crowd_seed, std::uint64_t, 0, "", kCrowd, kSeed, "crowd seed", "crowd seed", \
+    "the seed crowd k was generated from: `crowd_set_seed(seed, k)` = `derive_seed(seed, k)` (the same for every " \
+    "set, strategy and setting)") \
+  X(run_seed, std::uint64_t, 0, "", kCrowd, kSeed, "run seed", "run seed", \
+    "the seed of every random draw of the run (the perception errors): `derive_seed(crowd_seed, 1)`; the same for " \
+    "every strategy and setting on crowd k (common random numbers)") \
+  X(duration, double, 20.0, "s", kSweep, kPositive, "duration [s]", "duration [s]", \
+    "the run's length when nothing fails (the sweep's `duration`)")
+
+/// What a declared setting is, for the parser, the report and the column list.
+struct SettingInfo {
+  const char* name;
+  const char* type;  ///< "text", "number", "integer", "true/false"
+  const char* unit;  ///< "" when none
+  SettingRole role;
+  ValueKind kind;
+  const char* label;       ///< the report's (Markdown, Unicode)
+  const char* plot_label;  ///< plots.py's (plain: matplotlib's default font lacks the combining accents)
+  const char* meaning;
+};
+
 struct RunSpec {
-  std::string strategy = "emergency-stop";  ///< a registered strategy (strategies/registry.hpp)
-  double horizon = 1.8;                      ///< H, preview duration [s]
-  double fov_radius = 4.0;                   ///< R, field of view [m] (+∞ allowed)
-  double crowd_speed = 0.5;                  ///< ṁˣ of the crowd set [m/s]
-  Index crowd_size = 16;                     ///< M of the crowd set
-  double position_error = 0.0;               ///< ‖m̃‖, perception error bound on positions [m]
-  double velocity_error = 0.0;               ///< ‖ṁ̃‖, perception error bound on velocities [m/s]
-  std::string error_model = "exact";         ///< perception.error_model (crowd/perception_settings.hpp)
-  double d0 = 0.5;                           ///< planning distance d0 of eq. (9), strategy.min_separation [m]
-  double collision_d0 = 0.5;                 ///< distance of the collision test, simulation.collision_distance [m]
-  std::string crowd_model = "constant-velocity";  ///< crowd.model: how the people move
-  bool sees_robot = true;                    ///< crowd.sees_robot: reactive people avoid the robot
-  Index crowd_index = 0;                     ///< k: the crowd crowd-<k>.csv of the set
-  std::uint64_t crowd_seed = 0;              ///< the seed crowd k was generated from
-  std::uint64_t run_seed = 0;                ///< the seed of every random draw of the run (perception)
-  double duration = 20.0;                    ///< [s]
+#define CROWDWALK_RUN_SETTING_MEMBER(name, type, value, unit, role, kind, label, plot, meaning) type name = value;
+  CROWDWALK_RUN_SETTINGS(CROWDWALK_RUN_SETTING_MEMBER)
+#undef CROWDWALK_RUN_SETTING_MEMBER
+
+  /// The declarations, in order.
+  [[nodiscard]] static const std::vector<SettingInfo>& settings();
 
   /// Calls f(name, field) for every field in the order of the runs.csv columns.
   template <class F>
@@ -38,26 +123,16 @@ struct RunSpec {
   }
   template <class S, class F>
   static void visit_fields(S& s, F& f) {
-    f("strategy", s.strategy);
-    f("horizon", s.horizon);
-    f("fov_radius", s.fov_radius);
-    f("crowd_speed", s.crowd_speed);
-    f("crowd_size", s.crowd_size);
-    f("position_error", s.position_error);
-    f("velocity_error", s.velocity_error);
-    f("error_model", s.error_model);
-    f("d0", s.d0);
-    f("collision_d0", s.collision_d0);
-    f("crowd_model", s.crowd_model);
-    f("sees_robot", s.sees_robot);
-    f("crowd_index", s.crowd_index);
-    f("crowd_seed", s.crowd_seed);
-    f("run_seed", s.run_seed);
-    f("duration", s.duration);
+#define CROWDWALK_RUN_SETTING_VISIT(name, type, value, unit, role, kind, label, plot, meaning) f(#name, s.name);
+    CROWDWALK_RUN_SETTINGS(CROWDWALK_RUN_SETTING_VISIT)
+#undef CROWDWALK_RUN_SETTING_VISIT
   }
 
   bool operator==(const RunSpec&) const = default;
 };
+
+/// The declaration of the setting `name`; nullptr for an unknown name.
+[[nodiscard]] const SettingInfo* find_setting(std::string_view name);
 
 /// "strategy=emergency-stop;horizon=1.8;…;duration=20": every field, numbers in their shortest
 /// round-trip form (std::to_chars), in visit() order. Equal specs give equal texts and back.

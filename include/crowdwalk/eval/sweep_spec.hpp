@@ -1,6 +1,5 @@
-// A sweep file (YAML, doc/eval.md): the grid of strategies × H × R × ṁˣ × M × (‖m̃‖, ‖ṁ̃‖) ×
-// error model × d0 × collision d0 × crowd model × sees_robot,
-// the number of stored crowds per (M, ṁˣ), the duration and the base seed. Validated whole
+// A sweep file (YAML, doc/eval.md): the grid of the sweep axes (CROWDWALK_RUN_SETTINGS,
+// run_spec.hpp), the number of stored crowds per (M, ṁˣ), the duration and the base seed. Validated whole
 // before any run starts.
 #pragma once
 
@@ -12,6 +11,7 @@
 
 #include "crowdwalk/core/types.hpp"
 #include "crowdwalk/crowd/crowd_settings.hpp"
+#include "crowdwalk/eval/run_spec.hpp"
 
 namespace crowdwalk::eval {
 
@@ -22,25 +22,29 @@ struct UncertaintyPair {
   bool operator==(const UncertaintyPair&) const = default;
 };
 
-/// The values of each grid axis, in the order written in the file (the runs' order follows it).
-/// Defaults are the paper's Table III, except `strategy`, which a file must give.
+/// The values of each grid axis (CROWDWALK_RUN_SETTINGS, run_spec.hpp), in the order written in
+/// the file (the runs' order follows it): one list per axis, named as the setting; the pair axis
+/// `uncertainty` for position_error and velocity_error. Defaults are the RunSpec defaults (the
+/// paper's Table III), except the required `strategy` and `collision_d0` (empty: each run's d0).
 struct SweepGrid {
-  std::vector<std::string> strategy{};
-  std::vector<double> horizon{1.8};      ///< H [s], > 0
-  std::vector<double> fov_radius{4.0};   ///< R [m], > 0 (.inf allowed)
-  std::vector<double> crowd_speed{0.5};  ///< ṁˣ [m/s], ≥ 0
-  std::vector<Index> crowd_size{16};     ///< M ≥ 1
-  std::vector<UncertaintyPair> uncertainty{UncertaintyPair{}};
-  /// perception.error_model of the runs (crowd::error_model_from_string names).
-  std::vector<std::string> error_model{"exact"};
-  std::vector<double> d0{0.5};  ///< planning distance of eq. (9) [m], > 0
-  /// The collision test's distance (simulation.collision_distance) [m], > 0; empty: each run's d0.
-  std::vector<double> collision_d0{};
-  /// crowd.model of each run (crowd/crowd_model_settings.hpp; replay is not a sweep value: its
-  /// people are not the stored crowd sets) [default: the paper's constant-velocity].
-  std::vector<std::string> crowd_model{"constant-velocity"};
-  /// crowd.sees_robot of each run (read by the reactive models only).
-  std::vector<bool> sees_robot{true};
+#define CROWDWALK_GRID_MEMBER(name, type, value, unit, role, kind, label, plot, meaning) \
+  CROWDWALK_GRID_MEMBER_##role(name, type, value)
+#define CROWDWALK_GRID_MEMBER_kAxis(name, type, value) std::vector<type> name{value};
+#define CROWDWALK_GRID_MEMBER_kRequiredAxis(name, type, value) std::vector<type> name{};
+#define CROWDWALK_GRID_MEMBER_kAxisOrD0(name, type, value) std::vector<type> name{};
+#define CROWDWALK_GRID_MEMBER_kUncertainty(name, type, value) std::vector<UncertaintyPair> uncertainty{UncertaintyPair{}};
+#define CROWDWALK_GRID_MEMBER_kUncertaintyPart(name, type, value)
+#define CROWDWALK_GRID_MEMBER_kCrowd(name, type, value)
+#define CROWDWALK_GRID_MEMBER_kSweep(name, type, value)
+  CROWDWALK_RUN_SETTINGS(CROWDWALK_GRID_MEMBER)
+#undef CROWDWALK_GRID_MEMBER_kAxis
+#undef CROWDWALK_GRID_MEMBER_kRequiredAxis
+#undef CROWDWALK_GRID_MEMBER_kAxisOrD0
+#undef CROWDWALK_GRID_MEMBER_kUncertainty
+#undef CROWDWALK_GRID_MEMBER_kUncertaintyPart
+#undef CROWDWALK_GRID_MEMBER_kCrowd
+#undef CROWDWALK_GRID_MEMBER_kSweep
+#undef CROWDWALK_GRID_MEMBER
 };
 
 struct SweepSpec {
@@ -71,8 +75,11 @@ struct SweepSpec {
   [[nodiscard]] std::string hash() const;
 };
 
-/// The grid keys, in the order of the runs' loops (outermost first); crowd_index is innermost.
+/// The grid keys, in the order of the runs' loops (outermost first; crowd_index is innermost),
+/// from CROWDWALK_RUN_SETTINGS: every axis, and `uncertainty` for the pair.
 [[nodiscard]] const std::vector<std::string>& grid_keys();
+/// The number of values of each loop of grid_keys(), in that order (1 for a collision_d0 not given).
+[[nodiscard]] std::vector<std::size_t> grid_sizes(const SweepGrid& grid);
 
 /// Parses a sweep file's text. Every error is crowdwalk::InvalidInput naming the item:
 /// "<source>: unknown key 'grid.horizons' (expected one of: …)", "<source>: grid.strategy:
