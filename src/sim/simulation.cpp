@@ -7,6 +7,7 @@
 #include "crowdwalk/core/random.hpp"
 #include "crowdwalk/crowd/crowd_model_settings.hpp"
 #include "crowdwalk/sim/recorder.hpp"
+#include "crowdwalk/sim/social_metrics.hpp"
 #include "crowdwalk/strategies/registry.hpp"
 #include "crowdwalk/strategies/walk_alone.hpp"
 
@@ -49,6 +50,13 @@ std::unique_ptr<crowd::CrowdModel> crowd_model_of(const Scenario& scenario, cons
     input.recording = &*recording;
   }
   return crowd::make_crowd_model(settings, input);
+}
+
+// Whether the people can change their way because of the robot: a reactive model that sees it, or
+// a replay that hands people over to one near it.
+bool people_react_to_robot(const crowd::CrowdModelSettings& s) {
+  if (s.model == "replay") return s.replay.handover != "none";
+  return s.model != "constant-velocity" && s.sees_robot;
 }
 
 FailureSettings failure_settings(const Scenario& s) {
@@ -109,6 +117,16 @@ RunResult Simulation::run(const CycleObserver& observer) {
   RunRecorder recorder(cycles, reference_, scenario_.strategy.min_separation, result, &observer);
   ClosedLoop loop(scenario_.robot, *strategy_, *crowd_model_, scenario_.perception, failure_settings(scenario_));
   loop.add_observer(recorder);
+  // The same crowd without the robot, when the people can react to it (people_extra_path).
+  std::unique_ptr<crowd::CrowdModel> without_robot;
+  std::optional<PeopleDeviationObserver> deviation;
+  if (people_react_to_robot(scenario_.crowd.behaviour)) {
+    Scenario unseen = scenario_;
+    unseen.crowd.behaviour.sees_robot = false;
+    without_robot = crowd_model_of(unseen, crowd_);
+    deviation.emplace(*without_robot);
+    loop.add_observer(*deviation);
+  }
   loop.reset(walking::initial_state(scenario_.robot, settings.first_support),
              derive_seed(settings.seed, kPerceptionStream));
   while (!loop.failed() && loop.sample() < cycles) loop.step(reference_.at(loop.time()));
@@ -136,6 +154,10 @@ RunResult Simulation::run(const CycleObserver& observer) {
   if (std::isfinite(recorder.min_distance())) s.min_distance = recorder.min_distance();
   s.final_com_x = loop.plant().state().com_position().x();
   s.final_com_y = loop.plant().state().com_position().y();
+  // The path's last piece, to the end state (not a row after a run without failure).
+  if (!result.records.empty()) s.path_length += (loop.plant().state().com_position() - result.records.back().com).norm();
+  s.min_time_to_collision = min_time_to_collision(result.records, result.people, scenario_.collision_distance());
+  if (deviation) s.people_extra_path = deviation->deviation().extra_path();
   if (is_failure(outcome)) {
     s.failure_time = end_time;
     // The alarms standing before the failure: the records before the failure's own row (which
@@ -173,10 +195,22 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
   std::vector<double> solve_times, cycle_times, iterations;
   Index averaged = 0;
   Vector2 velocity_sum = Vector2::Zero();
-  constexpr double kPersonalZone = 1.2;  // [m], Hall's personal distance (its far phase ends at 1.2 m)
-  Index in_personal_zone = 0;
-  for (const CycleRecord& r : records) {
+  Index in_personal_zone = 0, in_intimate_zone = 0;
+  const double T = scenario.robot.sampling_period;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const CycleRecord& r = records[k];
     if (r.t < end_time - 1e-9 && r.min_distance < kPersonalZone) ++in_personal_zone;
+    if (r.t < end_time - 1e-9 && r.min_distance < kIntimateZone) ++in_intimate_zone;
+    const double acceleration = r.com_acceleration.norm();
+    s.com_acceleration_mean += acceleration;
+    s.com_acceleration_max = std::max(s.com_acceleration_max, acceleration);
+    if (k > 0) {
+      const CycleRecord& before = records[k - 1];
+      s.path_length += (r.com - before.com).norm();
+      const double jerk = (r.com_acceleration - before.com_acceleration).norm() / T;
+      s.com_jerk_mean += jerk;
+      s.com_jerk_max = std::max(s.com_jerk_max, jerk);
+    }
     s.max_cop_violation = std::max(s.max_cop_violation, r.cop_violation);
     s.max_leg_excess = std::max(s.max_leg_excess, r.leg_excess);
     if (r.t >= scenario.simulation.velocity_average_start - 1e-9) {
@@ -205,7 +239,10 @@ RunSummary summarize(const std::vector<CycleRecord>& records, const Scenario& sc
   s.solve_time_max_us = solve_times.empty() ? 0.0 : *std::max_element(solve_times.begin(), solve_times.end());
   s.cycle_time_median_us = percentile(cycle_times, 0.5);
   s.iterations_median = percentile(iterations, 0.5);
-  s.personal_zone_time = static_cast<double>(in_personal_zone) * scenario.robot.sampling_period;
+  s.personal_zone_time = static_cast<double>(in_personal_zone) * T;
+  s.intimate_zone_time = static_cast<double>(in_intimate_zone) * T;
+  if (!records.empty()) s.com_acceleration_mean /= static_cast<double>(records.size());
+  if (records.size() > 1) s.com_jerk_mean /= static_cast<double>(records.size() - 1);
   return s;
 }
 

@@ -74,6 +74,26 @@ enum class FieldKind : std::uint8_t { kResult, kTiming };
   X(personal_zone_time, double, "s", kResult,                                                                          \
     "time during which some person's true position is within 1.2 m of the robot's CoM (Hall's personal zone): T "     \
     "times the cycles before end_time whose state has a person nearer than 1.2 m")                                     \
+  X(intimate_zone_time, double, "s", kResult,                                                                          \
+    "time during which some person's true position is within 0.45 m of the robot's CoM (Hall's intimate zone): T "   \
+    "times the cycles before end_time whose state has a person nearer than 0.45 m")                                    \
+  X(path_length, double, "m", kResult,                                                                                 \
+    "length of the CoM's path, Σ‖c(t_k+1) − c(t_k)‖ over the samples of the run, the end state included")               \
+  X(com_acceleration_mean, double, "m/s²", kResult, "mean of ‖c̈‖ over the rows of the trace")                        \
+  X(com_acceleration_max, double, "m/s²", kResult, "largest ‖c̈‖ over the rows of the trace")                          \
+  X(com_jerk_mean, double, "m/s³", kResult,                                                                            \
+    "mean of ‖(c̈(t_k+1) − c̈(t_k))/T‖ over consecutive rows of the trace: the CoM jerk applied in each cycle "        \
+    "(piecewise constant, formulation §1)")                                                                             \
+  X(com_jerk_max, double, "m/s³", kResult, "the largest of the same")                                                 \
+  X(min_time_to_collision, std::optional<double>, "s", kResult,                                                        \
+    "smallest time to collision over the run: for each cycle with a decision and each person, the time until the "     \
+    "robot's CoM and the person's centre come within the collision distance d0 at their true velocities of the "      \
+    "cycle (0 when already within it); empty when nobody was ever on such a course")                                   \
+  X(people_extra_path, std::optional<double>, "m", kResult,                                                            \
+    "how far people went out of their way because of the robot: Σ over the people who came within 3 m of its CoM "    \
+    "of their detour (path length less the straight distance from first to last sample) less their detour over the "  \
+    "same samples in the same crowd without the robot; empty when people cannot react to it (constant-velocity, "      \
+    "sees_robot false, a replay without handover)")                                                                     \
   X(solve_time_median_us, double, "µs", kTiming, "median solver time per cycle that solved (not deterministic)")      \
   X(solve_time_p95_us, double, "µs", kTiming, "its 95th percentile (not deterministic)")                              \
   X(solve_time_max_us, double, "µs", kTiming, "its maximum (not deterministic)")                                      \
