@@ -296,6 +296,11 @@ def claims(rows):
     print(f"\n{sum(verdicts)} of {len(verdicts)} claims reproduced")
 
 
+def alarmed_at_start(r):
+    """The run's first alarm is raised in its first cycle (t = 0)."""
+    return r["first_alarm_time"] != "" and num(r["first_alarm_time"]) == 0.0
+
+
 def early(rows):
     """Failures that start with a threat at t = 0 (the first alarm in the first cycle) or come
     before t = H, per strategy: what the crowd's near edge contributes to the failure rates."""
@@ -306,9 +311,9 @@ def early(rows):
         by_strategy.setdefault(r["strategy"], []).append(r)
     for strategy, runs in by_strategy.items():
         failed = [r for r in runs if r["outcome"] != "success"]
-        at_zero = [r for r in failed if r["first_alarm_time"] != "" and num(r["first_alarm_time"]) == 0.0]
+        at_zero = [r for r in failed if alarmed_at_start(r)]
         before_h = [r for r in failed if num(r["failure_time"]) < num(r["horizon"])]
-        alarmed = [r for r in runs if r["first_alarm_time"] != "" and num(r["first_alarm_time"]) == 0.0]
+        alarmed = [r for r in runs if alarmed_at_start(r)]
         print(f"| {strategy} | {len(runs)} | {len(failed)} | {len(at_zero)} | {len(before_h)} | {len(alarmed)} |")
 
 
@@ -328,7 +333,7 @@ def falls(rows_a, rows_b, strategy="relaxed-collisions"):
         f = fallen(rows)
         sets.append(set(f))
         v = list(f.values())
-        print(f"| {name} | {len(v)} | {sum(num(r['first_alarm_time']) == 0.0 for r in v)} | "
+        print(f"| {name} | {len(v)} | {sum(alarmed_at_start(r) for r in v)} | "
               f"{sum(num(r['failure_time']) == 2.0 for r in v)} | {sum(num(r['final_com_y']) < 0 for r in v)} | "
               f"{sum(num(r['final_com_y']) > 0 for r in v)} | {sum(r['steps'] == '1' for r in v)} |")
     print(f"\nruns (crowd, uncertainty pair) that fall in both sweeps: {len(sets[0] & sets[1])}")

@@ -72,7 +72,7 @@ step() {
       compare tables "$out/s5-lateral-normal/runs.csv" --strategy emergency-stop --by "" ;;
     area)         # 6. where the 10 m x 8 m area lies: its near edge 1 m [shipped], 2 m, 3 m ahead
       sweep ../paper-tables.yaml tables
-      /usr/bin/python3 "$here/compare.py" early "$out/tables/runs.csv"
+      compare early "$out/tables/runs.csv"
       for x0 in 2 3; do
         sweep "s6-area-x$x0.yaml" "s6-area-x$x0"
         echo "## area x in [$x0, $((x0 + 10))] m: Table IV(a) (the choice)"
