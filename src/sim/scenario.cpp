@@ -6,8 +6,10 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <type_traits>
 
 #include "crowdwalk/core/error.hpp"
@@ -284,19 +286,20 @@ class Reader {
     out = *v;
   }
 
-  void read(const YAML::Node& node, const std::string& key, crowd::ErrorModel& out) {
-    const auto v = node.IsScalar() ? crowd::error_model_from_string(node.Scalar()) : std::nullopt;
-    if (!v) fail(key + ": expected one of " + std::string(crowd::error_model_names()) + ", got " + describe(node));
+  /// A named enum value: `parse` maps the scalar to it (nullopt: not a name), `names` lists them.
+  template <class E, class Parse>
+  void read_named(const YAML::Node& node, const std::string& key, E& out, Parse parse, std::string_view names) {
+    const std::optional<E> v = node.IsScalar() ? parse(node.Scalar()) : std::nullopt;
+    if (!v) fail(key + ": expected one of " + std::string(names) + ", got " + describe(node));
     out = *v;
   }
 
+  void read(const YAML::Node& node, const std::string& key, crowd::ErrorModel& out) {
+    read_named(node, key, out, crowd::error_model_from_string, crowd::error_model_names());
+  }
+
   void read(const YAML::Node& node, const std::string& key, crowd::LateralSpeedDistribution& out) {
-    const auto v = node.IsScalar() ? crowd::lateral_speed_distribution_from_string(node.Scalar()) : std::nullopt;
-    if (!v) {
-      fail(key + ": expected one of " + std::string(crowd::lateral_speed_distribution_names()) + ", got " +
-           describe(node));
-    }
-    out = *v;
+    read_named(node, key, out, crowd::lateral_speed_distribution_from_string, crowd::lateral_speed_distribution_names());
   }
 
   void read(const YAML::Node& node, const std::string& key, CrowdKind& out) {
