@@ -34,6 +34,7 @@ TEST(ShippedSweeps, LoadAndExpandToTheirDocumentedSize) {
       {"gait/paper-tables-first-support.yaml", 3600},
       {"gait/paper-tables-adaptive.yaml", 3600},
       {"gait/paper-tables-adaptive-exact.yaml", 400},
+      {"gait/paper-tables-adaptive-drr.yaml", 2700},
       {"gait/paper-tables-turning-away.yaml", 3600},
       {"gait/paper-tables-turning-away-exact.yaml", 400},
       {"crowd-models-moussaid.yaml", 1600},

@@ -1,5 +1,6 @@
 // Adaptive step timing by candidates (issue 19 item 2): the candidate set, the lexicographic
-// choice, the settings, and in closed loop a dodge that only another timing makes, with the plant
+// choice, the settings, and in closed loop two dodges, one that another first foot or another
+// length makes and one that only a period shorter than the paper's 0.8 s makes, with the plant
 // following the chosen timing sample by sample.
 #include <gtest/gtest.h>
 
@@ -228,6 +229,84 @@ TEST(AdaptiveTiming, AFasterStartDodgesWithTheSameFirstFoot) {
   for (const LoopCycle& c : d.run.cycles) solves_max = std::max(solves_max, c.solves);
   EXPECT_EQ(solves_max, 6);  // at most 6 candidate lengths in [0.5, 1.0] s
   expect_plant_follows_the_chosen_timing(d);
+}
+
+// A dodge that only the faster step makes (the issue's test list), designed from the geometry: a
+// person at (0, −1.5) m walking +y at 1 m/s heads for the robot's start, is within d0 = 0.5 m of it
+// from t = 1.0 s and on it at t = 1.5 s. The robot starts at rest in double support (relaxed-
+// collisions, D_max = 0.6 m, ċ_ref = (0.5, 0) m/s). With the paper's 0.8 s its first foot lifts at
+// 0.8 s and lands at 1.6 s, after she has arrived, and over its feet alone the CoM cannot get 0.5 m
+// from her path; a range that only lengthens periods (0.8–1.0 s) is no faster. A range reaching
+// below 0.8 s lifts the first foot at 0.5 s and lands it at 1.2 s, ahead and away from her.
+Dodge side_arrival(const AdaptiveTiming& timing) {
+  Dodge d;
+  d.robot.max_feet_separation = 0.6;
+  StrategySettings settings;
+  settings.name = "relaxed-collisions";
+  settings.adaptive_timing = timing;
+  const auto strategy = make_strategy(d.robot, walking::ControllerSettings{}, settings);
+  LoopOptions options;
+  options.duration = 4.0;
+  options.keep_plans = true;
+  d.run = testing::run_loop(*strategy, {crowd::Person{0, Vector2(0.0, -1.5), Vector2(0.0, 1.0)}}, options, d.robot);
+  return d;
+}
+
+// The samples at which the support changes, with the new support.
+std::vector<std::pair<Index, walking::Support>> support_changes(const LoopResult& run) {
+  std::vector<std::pair<Index, walking::Support>> out;
+  for (std::size_t n = 1; n < run.cycles.size(); ++n) {
+    const walking::Support s = run.cycles[n].state.gait.support;
+    if (s != run.cycles[n - 1].state.gait.support) out.emplace_back(run.cycles[n].k, s);
+  }
+  return out;
+}
+
+AdaptiveTiming durations(double min, double max) {
+  AdaptiveTiming a;
+  a.min_step_duration = min;
+  a.max_step_duration = max;
+  return a;
+}
+
+TEST(AdaptiveTiming, APersonArrivingFromTheSideIsHitWithThePapersTimingAndWithLongerPeriodsOnly) {
+  for (const AdaptiveTiming& timing : {AdaptiveTiming{}, durations(0.8, 1.0)}) {
+    SCOPED_TRACE(timing.max_step_duration);
+    const Dodge d = side_arrival(timing);
+    ASSERT_TRUE(d.run.collision_time.has_value());
+    EXPECT_FALSE(d.run.fall_time.has_value());
+    // She is hit in the first single support, before the first footstep lands.
+    EXPECT_GE(*d.run.collision_time, 1.0 - 1e-9);
+    EXPECT_LT(*d.run.collision_time, 1.6);
+    const auto changes = support_changes(d.run);
+    ASSERT_EQ(changes.size(), 1U);
+    EXPECT_GE(changes[0].first, 8);  // the double support lasted 0.8 s or more
+    EXPECT_NE(changes[0].second, walking::Support::kDouble);
+  }
+}
+
+TEST(AdaptiveTiming, APersonArrivingFromTheSideIsDodgedOnlyByAPeriodShorterThanThePapers) {
+  for (const AdaptiveTiming& timing : {durations(0.5, 0.8), durations(0.5, 1.0)}) {
+    SCOPED_TRACE(timing.max_step_duration);
+    const Dodge d = side_arrival(timing);
+    EXPECT_FALSE(d.run.collision_time.has_value());
+    EXPECT_FALSE(d.run.fall_time.has_value());
+    EXPECT_NEAR(d.run.cycles.back().t, 3.9, 1e-9);
+    // The reason: the double support ends after 0.5 s and the dodging step, the first, lands after a
+    // single support of 0.7 s, at 1.2 s, where the paper's timing lands it at 1.6 s; it lands ahead
+    // and to the left, away from her.
+    const auto changes = support_changes(d.run);
+    ASSERT_GE(changes.size(), 2U);
+    EXPECT_EQ(changes[0], std::make_pair(Index{5}, walking::Support::kRight));
+    EXPECT_EQ(changes[1], std::make_pair(Index{12}, walking::Support::kLeft));
+    const LoopCycle& at_landing = d.run.cycles[12];
+    ASSERT_EQ(at_landing.k, 12);
+    const walking::Foot& landed = at_landing.state.gait.foot(walking::Side::kLeft);
+    EXPECT_GT(landed.position.x(), 0.3);
+    EXPECT_GT(landed.position.y(), 0.1);
+    for (const LoopCycle& c : d.run.cycles) EXPECT_GE(c.min_distance, 0.5 - 1e-3) << c.k;
+    expect_plant_follows_the_chosen_timing(d);
+  }
 }
 
 }  // namespace
