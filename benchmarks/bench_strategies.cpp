@@ -22,8 +22,19 @@
 // duration in [0.5, 1.0] s), recorded with that strategy. Each cycle solves one hierarchy per
 // candidate timing; counters: solves (candidates) per cycle, and per solve the solver's time
 // (solve_us_per_solve, lexls::Info) and iterations (iterations_per_solve).
+//
+// BM_GaitVsPaper_*: a gait option against the paper's gait on the same strategy, alternated cycle
+// by cycle in one process so that both see the same machine load (doc/benchmarks.md §5). Each
+// replays its own recording (the run of the 16-person crowd above with its own settings), each
+// decide() is timed alone (wall clock), and which of the two goes first alternates. Options:
+// turning feet (controller.turning.yaw_reference away_from_collision or planned_velocity) and
+// adaptive timing (first foot and 0.5–1.0 s). Counters: the median cycle of each (paper_us,
+// option_us), solves per cycle, the median over cycles of the time per solve (a cycle's time over
+// its solves) and the mean solver iterations per solve, and for turning the share of the option's
+// recorded cycles with a foot turned (turned_cycles).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -63,7 +74,10 @@ struct Recording {
 // Adaptive step timing of the _FirstSupport and _AdaptiveTiming cases (off: the paper's timing).
 enum class Timing { kFixed, kFirstSupport, kAdaptive };
 
-std::unique_ptr<strategies::Strategy> make(const std::string& name, Timing timing = Timing::kFixed) {
+using walking::YawReference;
+
+std::unique_ptr<strategies::Strategy> make(const std::string& name, Timing timing = Timing::kFixed,
+                                           YawReference yaw = YawReference::kNone) {
   strategies::StrategySettings settings;
   settings.name = name;
   settings.adaptive_timing.first_support = timing != Timing::kFixed;
@@ -71,7 +85,9 @@ std::unique_ptr<strategies::Strategy> make(const std::string& name, Timing timin
     settings.adaptive_timing.min_step_duration = 0.5;
     settings.adaptive_timing.max_step_duration = 1.0;
   }
-  return strategies::make_strategy(walking::RobotSettings{}, walking::ControllerSettings{}, settings);
+  walking::ControllerSettings controller;
+  controller.turning.yaw_reference = yaw;
+  return strategies::make_strategy(walking::RobotSettings{}, controller, settings);
 }
 
 // The inputs and alarms of each cycle of a closed-loop run (sim::ClosedLoop).
@@ -95,12 +111,12 @@ class Recorder final : public sim::StepObserver {
 // A run of the simulation's closed loop (d0 = 0.5 m, 1 mm tolerance), stopped at a collision or a
 // fall as a run would be.
 Recording record(const std::string& name, std::uint64_t crowd_seed = 2016, double fov_radius = 100.0,
-                 Timing timing = Timing::kFixed) {
+                 Timing timing = Timing::kFixed, YawReference yaw = YawReference::kNone) {
   const walking::RobotSettings robot;
   const crowd::Crowd crowd = crowd::generate_crowd(crowd::CrowdSettings{}, crowd_seed);
   crowd::PerceptionSettings perception;
   perception.fov_radius = fov_radius;
-  auto strategy = make(name, timing);
+  auto strategy = make(name, timing, yaw);
   crowd::ConstantVelocityModel people(crowd);
   sim::ClosedLoop loop(robot, *strategy, people, perception, sim::FailureSettings{0.5, 1e-3});
   Recording out;
@@ -144,6 +160,95 @@ void control_cycle(benchmark::State& state, const std::string& name, Timing timi
   state.counters["rows"] = static_cast<double>(h.num_rows());
   state.counters["levels"] = static_cast<double>(h.num_levels());
 }
+
+// A gait option against the paper's gait, alternated cycle by cycle (see the file comment).
+void gait_vs_paper(benchmark::State& state, const std::string& name, Timing timing, YawReference yaw) {
+  struct Side {
+    Recording recording;
+    std::unique_ptr<strategies::Strategy> strategy;
+    std::size_t k = 0;
+    std::vector<double> us, us_per_solve;
+    double solves = 0.0, iterations = 0.0;
+
+    void cycle() {
+      const strategies::CycleInput input = recording.cycles[k].replay();
+      const auto t0 = std::chrono::steady_clock::now();
+      const strategies::Decision& d = strategy->decide(input);
+      const double dt = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+      benchmark::DoNotOptimize(d.jerk);
+      us.push_back(dt);
+      if (d.solves > 0) us_per_solve.push_back(dt / static_cast<double>(d.solves));
+      solves += static_cast<double>(d.solves);
+      iterations += static_cast<double>(d.iterations);
+      if (++k == recording.cycles.size()) {
+        k = 0;
+        strategy->reset();
+      }
+    }
+  };
+  Side paper, option;
+  paper.recording = record(name);
+  paper.strategy = make(name);
+  option.recording = record(name, 2016, 100.0, timing, yaw);
+  option.strategy = make(name, timing, yaw);
+  for (Side* s : {&paper, &option}) {
+    s->us.reserve(1 << 16);
+    s->us_per_solve.reserve(1 << 16);
+  }
+  bool paper_first = true;
+  for (auto _ : state) {
+    if (paper_first) {
+      paper.cycle();
+      option.cycle();
+    } else {
+      option.cycle();
+      paper.cycle();
+    }
+    paper_first = !paper_first;
+  }
+  const auto median = [](std::vector<double>& v) {
+    if (v.empty()) return 0.0;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double cycles = static_cast<double>(paper.us.size());
+  state.counters["paper_us"] = median(paper.us);
+  state.counters["option_us"] = median(option.us);
+  state.counters["paper_solves"] = paper.solves / cycles;
+  state.counters["option_solves"] = option.solves / cycles;
+  state.counters["paper_us_per_solve"] = median(paper.us_per_solve);
+  state.counters["option_us_per_solve"] = median(option.us_per_solve);
+  if (paper.solves > 0.0) state.counters["paper_iterations_per_solve"] = paper.iterations / paper.solves;
+  if (option.solves > 0.0) state.counters["option_iterations_per_solve"] = option.iterations / option.solves;
+  if (yaw != YawReference::kNone) {
+    double turned = 0.0;
+    for (const RecordedCycle& c : option.recording.cycles) {
+      const auto& feet = c.input.state.gait.feet;
+      turned += std::any_of(feet.begin(), feet.end(), [](const walking::Foot& f) { return f.yaw != 0.0; }) ? 1.0 : 0.0;
+    }
+    state.counters["turned_cycles"] = turned / static_cast<double>(option.recording.cycles.size());
+  }
+  state.counters["option_recorded_cycles"] = static_cast<double>(option.recording.cycles.size());
+}
+
+#define CROWDWALK_GAIT_VS_PAPER(Strategy, name)                                                                  \
+  void BM_GaitVsPaper_##Strategy##_TurningAway(benchmark::State& s) {                                          \
+    gait_vs_paper(s, name, Timing::kFixed, YawReference::kAwayFromCollision);                                  \
+  }                                                                                                            \
+  void BM_GaitVsPaper_##Strategy##_TurningPlanned(benchmark::State& s) {                                       \
+    gait_vs_paper(s, name, Timing::kFixed, YawReference::kPlannedVelocity);                                    \
+  }                                                                                                            \
+  void BM_GaitVsPaper_##Strategy##_AdaptiveTiming(benchmark::State& s) {                                       \
+    gait_vs_paper(s, name, Timing::kAdaptive, YawReference::kNone);                                            \
+  }                                                                                                            \
+  BENCHMARK(BM_GaitVsPaper_##Strategy##_TurningAway)->Unit(benchmark::kMicrosecond);                           \
+  BENCHMARK(BM_GaitVsPaper_##Strategy##_TurningPlanned)->Unit(benchmark::kMicrosecond);                        \
+  BENCHMARK(BM_GaitVsPaper_##Strategy##_AdaptiveTiming)->Unit(benchmark::kMicrosecond);
+CROWDWALK_GAIT_VS_PAPER(EmergencyStop, "emergency-stop")
+CROWDWALK_GAIT_VS_PAPER(DeferrableStop, "deferrable-stop")
+CROWDWALK_GAIT_VS_PAPER(RelaxedCollisions, "relaxed-collisions")
+CROWDWALK_GAIT_VS_PAPER(RelaxedAll, "relaxed-all")
+#undef CROWDWALK_GAIT_VS_PAPER
 
 // The alarmed cycles alone (see the file comment).
 void alarm_cycle(benchmark::State& state, const std::string& name) {
