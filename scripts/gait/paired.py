@@ -4,7 +4,9 @@ scenarios/gait/paper-tables-adaptive.yaml: same seed, grid, crowds), run by run,
 
     paired.py RUNS_A RUNS_B [--strategy NAME]...
 
-RUNS_A, RUNS_B: the sweeps' folders (their runs.csv) or the runs.csv files. Runs are paired by
+RUNS_A, RUNS_B: the sweeps' folders (their runs.csv) or the runs.csv files; several joined by "+"
+(e.g. the two shards of a sweep, DIR_S0+DIR_S1) are read as one (a run key given twice is refused,
+exit code 2). Runs are paired by
 (strategy, position_error, velocity_error, crowd_index); only runs present in both are counted.
 Per strategy, a Markdown row: failures of A and B with their 95 % Wilson intervals, falls and
 collisions, the discordant pairs (fails in A only / in B only) with the exact two-sided McNemar
@@ -24,10 +26,19 @@ from compare import num, read, wilson  # noqa: E402
 KEY = ("strategy", "position_error", "velocity_error", "crowd_index")
 
 
-def runs(path):
-    if os.path.isdir(path):
-        path = os.path.join(path, "runs.csv")
-    return {tuple(r[k] for k in KEY): r for r in read(path)}
+def runs(paths):
+    out = {}
+    for path in paths.split("+"):
+        if os.path.isdir(path):
+            path = os.path.join(path, "runs.csv")
+        for r in read(path):
+            key = tuple(r[k] for k in KEY)
+            if key in out:
+                print(f"paired.py: {path}: expected each run (strategy, position_error, velocity_error, "
+                      f"crowd_index) once over {paths}, got {key} again", file=sys.stderr)
+                sys.exit(2)
+            out[key] = r
+    return out
 
 
 def mcnemar_exact(b, c):
