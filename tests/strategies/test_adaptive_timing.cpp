@@ -131,20 +131,25 @@ struct Dodge {
   walking::RobotSettings robot;
 };
 
-Dodge dodge(const AdaptiveTiming& timing) {
+// relaxed-collisions with D_max = 0.6 m and `timing`, among `people`, for `duration` [s].
+Dodge dodge(const AdaptiveTiming& timing, const std::vector<crowd::Person>& people, double duration) {
   Dodge d;
   d.robot.max_feet_separation = 0.6;
   StrategySettings settings;
   settings.name = "relaxed-collisions";
   settings.adaptive_timing = timing;
   const auto strategy = make_strategy(d.robot, walking::ControllerSettings{}, settings);
+  LoopOptions options;
+  options.duration = duration;
+  options.keep_plans = true;
+  d.run = testing::run_loop(*strategy, people, options, d.robot);
+  return d;
+}
+
+Dodge dodge(const AdaptiveTiming& timing) {
   const crowd::Crowd crowd =
       crowd::load_crowd(std::filesystem::path(CROWDWALK_SOURCE_DIR) / "tests/data/gait/tables-crowd-002.csv");
-  LoopOptions options;
-  options.duration = 6.0;
-  options.keep_plans = true;
-  d.run = testing::run_loop(*strategy, crowd.people, options, d.robot);
-  return d;
+  return dodge(timing, crowd.people, 6.0);
 }
 
 // Sample by sample: the support at k + 1 is the one the plan adopted at k was made for (the
@@ -239,17 +244,7 @@ TEST(AdaptiveTiming, AFasterStartDodgesWithTheSameFirstFoot) {
 // from her path; a range that only lengthens periods (0.8–1.0 s) is no faster. A range reaching
 // below 0.8 s lifts the first foot at 0.5 s and lands it at 1.2 s, ahead and away from her.
 Dodge side_arrival(const AdaptiveTiming& timing) {
-  Dodge d;
-  d.robot.max_feet_separation = 0.6;
-  StrategySettings settings;
-  settings.name = "relaxed-collisions";
-  settings.adaptive_timing = timing;
-  const auto strategy = make_strategy(d.robot, walking::ControllerSettings{}, settings);
-  LoopOptions options;
-  options.duration = 4.0;
-  options.keep_plans = true;
-  d.run = testing::run_loop(*strategy, {crowd::Person{0, Vector2(0.0, -1.5), Vector2(0.0, 1.0)}}, options, d.robot);
-  return d;
+  return dodge(timing, {crowd::Person{0, Vector2(0.0, -1.5), Vector2(0.0, 1.0)}}, 4.0);
 }
 
 // The samples at which the support changes, with the new support.
