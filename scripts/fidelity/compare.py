@@ -9,7 +9,11 @@
     compare.py falls RUNS_A RUNS_B  (Hierarchy 2's falls in two sweeps of the same crowds: when, which
                                      side the robot went, and which crowds fall in both)
     compare.py noise RUNS_CSV       (the 18-cell mean |ours - paper| of Tables IV(a) and V(a) against
-                                     what two 100-run samples of the same rates give)
+                                     what two samples of the same rates give: independent cells, and
+                                     our crowds shared by every cell)
+    compare.py same RUNS_A RUNS_B   (every run of A is in B with the same run id and the same row,
+                                     apart from run_index and the solver's timings)
+    Every command takes --crowds N first: only the runs of crowds 0..N-1 (for `same`, of A).
 
 `tables`: one table per group of the settings that vary besides the uncertainty pair (or the
 `--by` columns; the settings are the declared ones that are not per crowd, read from the column
@@ -19,12 +23,18 @@ relaxed-collisions): failure rate with its 95 % Wilson interval, collisions / fa
 and person velocities at collision, and the two-proportion test of ours against the paper's
 (both taken as 100-run samples, pooled z, two-sided); then the mean |ours - paper| over the nine
 cells and the number of cells significantly different at alpha = 0.01.
-`noise`: a parametric bootstrap of the headline distance. In each cell the common rate is estimated
-by pooling ours and the paper's (k + k_paper) / (n + 100); two binomial samples of sizes n and 100
-are drawn from it, and the 18-cell mean |difference| recorded; over 20,000 seeded draws this gives
-the distance that sampling alone produces when the paper and we measure the same rates, its 95th
-percentile, and the share of draws at least as far apart as ours (a one-sided p-value of "the
-18 cells differ by more than sampling noise").
+`noise`: two bootstraps of the headline distance under "the paper and we measure the same rates".
+In each cell the common rate p_c is estimated by pooling ours and the paper's (k + k_paper) / (n + 100),
+and the paper's side is always a binomial sample of 100 drawn from p_c. Our side is either
+(independent) a binomial sample of n from p_c in each cell, each cell on its own, or (clustered)
+our n crowds resampled with replacement, each crowd carrying its outcome in every published cell
+of both strategies at once (every cell of a sweep uses the same crowds: crowd k's seed is
+crowd_set_seed(seed, k)), the resampled rate moved by p_c - k / n so that it is centred on p_c.
+For each, 20,000 seeded draws of the 18-cell mean |difference| give the distance sampling alone
+produces, its 95th percentile, and the share of draws at least as far apart as ours (a one-sided
+p-value of "the 18 cells differ by more than sampling noise"). Sharing the crowds does not change
+a cell's spread, so the mean distance is the same under both; it widens the spread of the
+18-cell mean, because the cells' errors move together.
 `fig4`: the claims of §V-A per (H, crowd speed): false alarms, median anticipation against H and
 against min(H, failure time) above R_min, failure rate at 1-1.5 m/s.
 Standard library only.
@@ -351,6 +361,15 @@ def early(rows):
         before_h = [r for r in failed if num(r["failure_time"]) < num(r["horizon"])]
         alarmed = [r for r in runs if alarmed_at_start(r)]
         print(f"| {strategy} | {len(runs)} | {len(failed)} | {len(at_zero)} | {len(before_h)} | {len(alarmed)} |")
+    # The crowd's own share: its run without uncertainty alarms in the first cycle.
+    print("\n| strategy | crowds | with an alarm at t = 0 without uncertainty (‖m̃‖ = ‖ṁ̃‖ = 0) | share [95 % CI] |")
+    print("|---|---|---|---|")
+    for strategy, runs in by_strategy.items():
+        plain = [r for r in runs if num(r["position_error"]) == 0 and num(r["velocity_error"]) == 0]
+        if plain:
+            k = sum(alarmed_at_start(r) for r in plain)
+            lo, hi = wilson(k, len(plain))
+            print(f"| {strategy} | {len(plain)} | {k} | {100 * k / len(plain):.1f} % [{100 * lo:.1f}, {100 * hi:.1f}] |")
 
 
 def falls(rows_a, rows_b, strategy="relaxed-collisions"):
@@ -388,41 +407,144 @@ def paper_cells(rows):
     return out
 
 
-def noise(rows, draws=20000, seed=20161115):
+def binomial_sampler(n, p, rng):
+    """A draw of Binomial(n, p) by inverting its cumulative distribution (lgamma pmf, bisect)."""
+    import bisect
+    if p <= 0.0:
+        return lambda: 0
+    if p >= 1.0:
+        return lambda: n
+    cdf, acc = [], 0.0
+    for k in range(n + 1):
+        acc += math.exp(math.lgamma(n + 1) - math.lgamma(k + 1) - math.lgamma(n - k + 1)
+                        + k * math.log(p) + (n - k) * math.log1p(-p))
+        cdf.append(acc)
+    cdf[-1] = float("inf")
+    return lambda: bisect.bisect_right(cdf, rng.random())
+
+
+def failing_crowds(rows, cells):
+    """Our crowds (sorted crowd indices) and, per published cell, the positions of the crowds that fail
+    in it. Every cell must hold one run of each crowd: the crowds are what the cells share."""
+    crowds = sorted({int(r["crowd_index"]) for r in rows})
+    where = {c: i for i, c in enumerate(crowds)}
+    failing = {key: [] for key in cells}
+    seen = {key: set() for key in cells}
+    for r in rows:
+        key = (r["strategy"], num(r["position_error"]), num(r["velocity_error"]))
+        if key not in cells:
+            continue
+        i = where[int(r["crowd_index"])]
+        if i in seen[key]:
+            sys.exit(f"noise: crowd {r['crowd_index']} appears twice in the cell {key}: expected one run per crowd")
+        seen[key].add(i)
+        if r["outcome"] in ("collision", "fall"):
+            failing[key].append(i)
+    for key, s in seen.items():
+        if len(s) != len(crowds):
+            sys.exit(f"noise: the cell {key} has {len(s)} of the {len(crowds)} crowds: expected every crowd in every cell")
+    return crowds, failing
+
+
+def bootstrap(rows, draws=20000, seed=20161115, clustered=True):
+    """Seeded draws of the 18-cell (mean |ours - paper|, mean (ours - paper)) [points] when both
+    measure the pooled rates; see the module's `noise`."""
     import random
+    cells = paper_cells(rows)
+    rng = random.Random(seed)
+    keys = list(cells)
+    pooled = {key: (k + rate) / (n + 100) for key, (k, n, rate) in cells.items()}
+    paper = {key: binomial_sampler(100, pooled[key], rng) for key in keys}
+    if clustered:
+        crowds, failing = failing_crowds(rows, cells)
+        n = len(crowds)
+        shift = {key: pooled[key] - len(failing[key]) / n for key in keys}
+        indices = range(n)
+    else:
+        ours = {key: binomial_sampler(cells[key][1], pooled[key], rng) for key in keys}
+    out = []
+    for _ in range(draws):
+        if clustered:
+            weight = [0] * n
+            for i in rng.choices(indices, k=n):
+                weight[i] += 1
+            rate = {key: sum(weight[i] for i in failing[key]) / n + shift[key] for key in keys}
+        else:
+            rate = {key: ours[key]() / cells[key][1] for key in keys}
+        diff = [100 * rate[key] - paper[key]() for key in keys]
+        out.append((sum(abs(d) for d in diff) / len(keys), sum(diff) / len(keys)))
+    return out
+
+
+def noise(rows, draws=20000, seed=20161115):
     cells = paper_cells(rows)
     if not cells:
         sys.exit("no runs in the published cells of Tables IV(a) and V(a)")
     observed = sum(abs(100 * k / n - rate) for k, n, rate in cells.values()) / len(cells)
-    rng = random.Random(seed)
-
-    def binomial(n, p):
-        return sum(rng.random() < p for _ in range(n))
-
-    pooled = [((k + rate) / (n + 100), n) for k, n, rate in cells.values()]
-    samples = []
-    for _ in range(draws):
-        total = sum(abs(100 * binomial(n, p) / n - binomial(100, p)) for p, n in pooled)
-        samples.append(total / len(cells))
-    samples.sort()
-    at_least = sum(s >= observed - 1e-12 for s in samples)
     print(f"cells: {len(cells)} (Tables IV(a) and V(a), ours n = {sorted({n for _, n, _ in cells.values()})}, paper 100)")
     print(f"observed mean |ours − paper|: {observed:.2f} points")
-    print(f"sampling alone (same rates, {draws} draws, seed {seed}): mean {statistics.fmean(samples):.2f}, "
-          f"median {samples[len(samples) // 2]:.2f}, 95th percentile {samples[int(0.95 * len(samples))]:.2f} points")
-    print(f"share of draws at least as far apart as ours: {at_least / draws:.3f}; "
-          f"above 5 points: {sum(s > 5.0 for s in samples) / draws:.3f}")
+    for clustered, label in ((False, "independent cells"), (True, "crowds shared by the cells")):
+        samples = sorted(a for a, _ in bootstrap(rows, draws, seed, clustered))
+        at_least = sum(s >= observed - 1e-12 for s in samples)
+        print(f"{label} (same rates, {draws} draws, seed {seed}): mean {statistics.fmean(samples):.2f}, "
+              f"median {samples[len(samples) // 2]:.2f}, sd {statistics.pstdev(samples):.2f}, "
+              f"95th percentile {samples[int(0.95 * len(samples))]:.2f} points; "
+              f"share at least as far apart as ours: {at_least / draws:.3f}; "
+              f"above 5 points: {sum(s > 5.0 for s in samples) / draws:.3f}")
+
+
+IGNORED_IN_SAME = ("run_index", "solve_time_median_us", "solve_time_p95_us", "solve_time_max_us",
+                   "cycle_time_median_us")
+
+
+def same(rows_a, rows_b):
+    """Every run of A is in B under the same run id, with equal values in the columns both have
+    (except run_index and the solver's timings, which are measured, not simulated)."""
+    by_id = {r["run_id"]: r for r in rows_b}
+    missing, differ = [], []
+    for r in rows_a:
+        b = by_id.get(r["run_id"])
+        if b is None:
+            missing.append(r["run_id"])
+            continue
+        cols = [c for c in r if c in b and c not in IGNORED_IN_SAME and r[c] != b[c]]
+        if cols:
+            differ.append((r["run_id"], cols))
+    common = [c for c in rows_a[0] if c in rows_b[0] and c not in IGNORED_IN_SAME] if rows_a and rows_b else []
+    print(f"runs of A: {len(rows_a)}; in B with the same run id: {len(rows_a) - len(missing)}; "
+          f"of those, equal in all {len(common)} compared columns: {len(rows_a) - len(missing) - len(differ)}")
+    for run_id, cols in differ[:10]:
+        print(f"  {run_id} differs in {', '.join(cols)}")
+    if missing or differ:
+        sys.exit(1)
+
+
+def first_crowds(rows, value):
+    try:
+        n = int(value)
+    except ValueError:
+        n = -1
+    if n < 1:
+        sys.exit(f"--crowds: expected a number of crowds >= 1, got '{value}'")
+    return [r for r in rows if int(r["crowd_index"]) < n]
 
 
 def main(argv):
-    if len(argv) < 3 or argv[1] not in ("tables", "fig4", "claims", "early", "falls", "noise"):
+    crowds = None
+    if len(argv) > 2 and argv[1] == "--crowds":
+        crowds, argv = argv[2], argv[:1] + argv[3:]
+    if len(argv) < 3 or argv[1] not in ("tables", "fig4", "claims", "early", "falls", "noise", "same"):
         sys.exit(__doc__)
-    if argv[1] == "falls":
+    load = (lambda path: first_crowds(read(path), crowds)) if crowds is not None else read
+    if argv[1] in ("falls", "same"):
         if len(argv) != 4:
             sys.exit(__doc__)
-        falls(read(argv[2]), read(argv[3]))
+        if argv[1] == "same":  # --crowds selects A's runs: a larger sweep's first crowds
+            same(load(argv[2]), read(argv[3]))
+        else:
+            falls(load(argv[2]), load(argv[3]))
         return
-    rows = read(argv[2])
+    rows = load(argv[2])
     if argv[1] == "early":
         early(rows)
         return

@@ -6,7 +6,7 @@
 #   scripts/fidelity/study.sh STEP     STEP: error-model | after-stop | dmax | d0 |
 #                                            lateral-speeds | area | first-support |
 #                                            stop-in-feasibility | initial-state | fig4 |
-#                                            held-out | all
+#                                            held-out | sample-size | error-model-dmax06 | all
 #
 # Environment: CROWDWALK (the program, default build/apps/crowdwalk/crowdwalk), OUT (the study's
 # sweep folders, default runs/fidelity), JOBS (default 2).
@@ -114,12 +114,41 @@ step() {
       compare tables "$out/tables/runs.csv" --strategy relaxed-collisions --by ""
       compare claims "$out/tables/runs.csv"
       compare noise "$out/tables/runs.csv" ;;
+    sample-size)  # 11. the headline measured on 1000 crowds per cell (EM and H2; crowds 0-99 are paper-tables')
+      sweep s11-sample-size.yaml s11-sample-size
+      sweep ../paper-tables.yaml tables
+      s11="$out/s11-sample-size/runs.csv"
+      echo "## crowds 0-99 of the 1000 are paper-tables' own runs (same run ids, same rows)"
+      compare --crowds 100 same "$s11" "$out/tables/runs.csv"
+      echo "## Table IV(a), 1000 crowds per cell"
+      compare tables "$s11" --strategy emergency-stop --by ""
+      echo "## Table V(a), 1000 crowds per cell"
+      compare tables "$s11" --strategy relaxed-collisions --by ""
+      echo "## the 18-cell distance against sampling noise, 1000 crowds"
+      compare noise "$s11"
+      echo "## the same, the shipped 100 crowds (crowds 0-99)"
+      compare --crowds 100 noise "$s11"
+      echo "## threats at t = 0, crowds 0-99"
+      compare --crowds 100 early "$s11"
+      echo "## threats at t = 0, crowds 0-999"
+      compare early "$s11"
+      echo "## the claims that need only EM and H2 (1, 2, 5, 8, 9), 1000 crowds"
+      compare claims "$s11" ;;
+    error-model-dmax06)  # 1 again, at D_max = 0.6 m: persistent vs exact on Table IV(a)
+      sweep ../paper-tables.yaml tables
+      sweep s12-error-model-dmax06.yaml s12-error-model-dmax06
+      echo "## exact [shipped] (paper-tables.yaml)"
+      compare tables "$out/tables/runs.csv" --strategy emergency-stop --by ""
+      echo "## persistent (s12-error-model-dmax06.yaml)"
+      compare tables "$out/s12-error-model-dmax06/runs.csv" --strategy emergency-stop --by ""
+      echo "## paired run by run (A: exact, B: persistent)"
+      /usr/bin/python3 "$root/scripts/gait/paired.py" "$out/tables" "$out/s12-error-model-dmax06" --strategy emergency-stop ;;
     all)
       for s in error-model after-stop dmax d0 lateral-speeds area first-support stop-in-feasibility initial-state fig4 \
-               held-out; do
+               held-out sample-size error-model-dmax06; do
         echo "# step $s"; step "$s"
       done ;;
-    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, stop-in-feasibility, initial-state, fig4, held-out or all)" >&2
+    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, stop-in-feasibility, initial-state, fig4, held-out, sample-size, error-model-dmax06 or all)" >&2
        exit 2 ;;
   esac
 }

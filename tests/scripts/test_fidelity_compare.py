@@ -4,11 +4,18 @@
 - a sweep whose every published cell has exactly the paper's failure count is at distance 0, and
   every bootstrap draw is at least that far: share 1;
 - a sweep with no failure anywhere is farther than any draw: share 0;
-- with one pooled rate p in every cell, the bootstrap's mean distance is E|X - Y| for X, Y
-  independent Binomial(100, p), summed exactly over the two pmfs (within 4 standard errors).
+- with one pooled rate p in every cell, the independent bootstrap's mean distance is E|X - Y| for
+  X, Y independent Binomial(100, p), summed exactly over the two pmfs (within 4 standard errors);
+  the clustered one's is E|X_c - k_c + 100 p - Y| averaged over the cells, X_c ~ Binomial(100, k_c / 100)
+  (the resampled count of the k_c failing crowds, centred on the pooled rate);
+- the spread of the 18-cell signed mean (ours - paper) against its closed form, for a planted sweep
+  whose failing crowds are nested across cells (crowds 0..k_c-1 fail in cell c): the independent
+  bootstrap gives sum_c Var(X_c) + Var(Y_c) over 18^2, the clustered one adds the covariances of
+  the shared crowds, n (P(A and B) - P(A) P(B)) for the crowd sets A, B of two cells (a multinomial
+  resample of n crowds), each within 5 standard errors of a sample variance.
 Standard library only; exits 1 naming the first check that fails.
 """
-import contextlib, importlib.util, io, math, os, sys
+import contextlib, importlib.util, io, math, os, statistics, sys
 
 here = os.path.dirname(os.path.abspath(__file__))
 spec = importlib.util.spec_from_file_location(
@@ -25,7 +32,7 @@ def sweep(failures_of):
             k = failures_of(strategy, pos, vel, rate)
             for i in range(100):
                 rows.append({"strategy": strategy, "position_error": str(pos), "velocity_error": str(vel),
-                             "outcome": "collision" if i < k else "success"})
+                             "crowd_index": str(i), "outcome": "collision" if i < k else "success"})
     return rows
 
 
@@ -46,14 +53,19 @@ def fail(message):
     sys.exit(1)
 
 
+def values(text, label):
+    """The value after `label` on each line that has it (independent, then clustered)."""
+    return [float(l.split(label)[1].split()[0].rstrip(",;")) for l in text.splitlines() if label in l]
+
+
 exact = run(sweep(lambda s, p, v, rate: rate), draws=400)
 if value(exact, "observed mean |ours − paper|:") != 0.0:
     fail("the paper's own counts are not at distance 0:\n" + exact)
-if value(exact, "as far apart as ours:") != 1.0:
+if values(exact, "as far apart as ours:") != [1.0, 1.0]:
     fail("a distance of 0 is not reached by every draw:\n" + exact)
 
 none = run(sweep(lambda s, p, v, rate: 0), draws=400)
-if value(none, "as far apart as ours:") != 0.0:
+if values(none, "as far apart as ours:") != [0.0, 0.0]:
     fail("a sweep without failures is reached by sampling noise:\n" + none)
 
 p = 0.2  # ours 40 - paper's in every cell: the pooled rate (k + paper) / 200 is 0.2 everywhere
@@ -63,7 +75,61 @@ expected = sum(pmf[a] * pmf[b] * abs(a - b) for a in range(101) for b in range(1
 second = sum(pmf[a] * pmf[b] * (a - b) ** 2 for a in range(101) for b in range(101))
 # Each draw is a mean over 18 independent cells; its standard error over 4000 draws:
 se = math.sqrt((second - expected ** 2) / 18 / 4000)
-got = value(common, "draws, seed 20161115): mean")
+got = values(common, "draws, seed 20161115): mean")[0]
 if abs(got - expected) > 4 * se:
-    fail(f"bootstrap mean {got:.3f} against E|X-Y| = {expected:.3f} (se {se:.3f}):\n{common}")
-print(f"ok: E|X-Y| = {expected:.3f}, bootstrap {got:.3f} (se {se:.3f})")
+    fail(f"independent bootstrap mean {got:.3f} against E|X-Y| = {expected:.3f} (se {se:.3f}):\n{common}")
+print(f"ok: E|X-Y| = {expected:.3f}, independent bootstrap {got:.3f} (se {se:.3f})")
+
+
+def pmf_of(n, q):
+    return [math.comb(n, k) * q ** k * (1 - q) ** (n - k) for k in range(n + 1)]
+
+
+ks = [40 - rate for table in compare.PAPER.values() for (_, _, rate) in table.values()]
+first = second = 0.0
+for kc in ks:
+    px = pmf_of(100, kc / 100)
+    e1 = sum(px[a] * pmf[b] * abs(a - kc + 20 - b) for a in range(101) for b in range(101))
+    e2 = sum(px[a] * pmf[b] * (a - kc + 20 - b) ** 2 for a in range(101) for b in range(101))
+    first, second = first + e1 / len(ks), second + (e2 - e1 ** 2) / len(ks)
+# A bound on the draws' standard error: the cells' |differences| are positively correlated at most
+# fully, so the sd of the 18-cell mean is at most the mean of the cells' sds.
+se_c = math.sqrt(second) / math.sqrt(4000)
+got = values(common, "draws, seed 20161115): mean")[1]
+if abs(got - first) > 4 * se_c:
+    fail(f"clustered bootstrap mean {got:.3f} against {first:.3f} (se at most {se_c:.3f}):\n{common}")
+print(f"ok: clustered mean distance {got:.3f}, exact {first:.3f} (se at most {se_c:.3f})")
+
+# The nested sweep of the last check (crowds 0..k_c-1 fail in cell c, k_c = 40 - paper): every
+# pooled rate is 0.2, so the paper's side has Var(Y_c) = 100 p (1 - p) = 16 points^2 in each cell.
+nested = sweep(lambda s, pos, v, rate: 40 - rate)
+m, draws = len(ks), 4000
+paper_var = m * 100 * p * (1 - p)
+# Independent: our count is Binomial(100, 0.2) in each cell, on its own.
+independent = (m * 100 * p * (1 - p) + paper_var) / m ** 2
+# Clustered: the resampled count of cell c is W_c = the resample's draws among crowds 0..k_c-1, and
+# Cov(W_c, W_d) = 100 (min(k_c, k_d) / 100 - k_c k_d / 100^2) (points^2, n = 100).
+clustered = (sum(100 * (min(a, b) / 100 - a * b / 100 ** 2) for a in ks for b in ks) + paper_var) / m ** 2
+for is_clustered, closed in ((False, independent), (True, clustered)):
+    signed = [d for _, d in compare.bootstrap(nested, draws=draws, clustered=is_clustered)]
+    var = statistics.pvariance(signed)
+    if abs(var - closed) > 5 * closed * math.sqrt(2 / draws):
+        fail(f"{'clustered' if is_clustered else 'independent'}: variance of the 18-cell signed mean "
+             f"{var:.3f} against the closed form {closed:.3f}")
+    print(f"ok: {'clustered' if is_clustered else 'independent'} variance of the signed mean {var:.3f}, "
+          f"closed form {closed:.3f}")
+
+# `same`: a sweep against itself (a timing may differ) passes; one changed outcome fails.
+rows = [dict(r, run_id=f"id{i}", run_index=str(i), solve_time_max_us=str(i)) for i, r in enumerate(nested)]
+other = [dict(r, run_index=str(i + 7), solve_time_max_us="0") for i, r in enumerate(rows)]
+with contextlib.redirect_stdout(io.StringIO()):
+    compare.same(rows, other)
+other[5] = dict(other[5], outcome="fall" if other[5]["outcome"] != "fall" else "success")
+try:
+    with contextlib.redirect_stdout(io.StringIO()):
+        compare.same(rows, other)
+    fail("`same` accepts a row whose outcome differs")
+except SystemExit as e:
+    if e.code != 1:
+        fail(f"`same` on a changed row: expected exit 1, got {e.code}")
+print("ok: same")
