@@ -7,3 +7,7 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME gait_paired
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_gait_paired.py)
 endif()
+if(EXISTS /usr/bin/python3)
+  add_test(NAME gait_library_variant
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_gait_library.py)
+endif()
