@@ -62,15 +62,18 @@ void prepare_rows(detail::Workspace& ws, const Hierarchy& hierarchy) {
     const auto row = hierarchy.A.row(i);
     ws.row_norm[i] = row.norm();
     largest_norm = std::max(largest_norm, ws.row_norm[i]);  // NaN is not larger: checked below
+    // The first nonzero, then whether any follows it (a second nonzero: not a single-variable
+    // row): one test an entry, in blocks of four while they are all zero.
     const double* entries = row.data();
-    Index var = -1;
-    for (Index c = 0; c < ws.n; ++c) {
-      if (entries[c] == 0.0) continue;
-      if (var >= 0) {
-        var = -1;  // a second nonzero: not a single-variable row
-        break;
-      }
-      var = c;
+    const Index n = ws.n;
+    Index c = 0;
+    while (c + 4 <= n && entries[c] == 0.0 && entries[c + 1] == 0.0 && entries[c + 2] == 0.0 && entries[c + 3] == 0.0) {
+      c += 4;
+    }
+    while (c < n && entries[c] == 0.0) ++c;
+    Index var = c < n ? c : -1;
+    for (Index e = c + 1; var >= 0 && e < n; ++e) {
+      if (entries[e] != 0.0) var = -1;
     }
     ws.simple_var[static_cast<std::size_t>(i)] = var;
     ws.simple_coef[i] = var >= 0 ? hierarchy.A(i, var) : 0.0;

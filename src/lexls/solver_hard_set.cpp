@@ -120,8 +120,7 @@ void hard_remove(Workspace& ws, Index p) {
 // Recomputes Q and T from the active rows (bounds rounding drift).
 void refactor_hard(Workspace& ws) {
   const Index count = ws.k;
-  ws.Q.topLeftCorner(ws.n, ws.n).setIdentity();
-  ws.q_identity = true;
+  ws.reset_q();
   ws.k = 0;
   // Re-add equalities first, then inequalities: an equality found dependent then depends on
   // equalities alone (redundant for good); a dependent inequality becomes inactive.

@@ -53,8 +53,7 @@ void Workspace::start(const Eigen::Ref<const Vector>* x0) {
   k = 0;
   updates_since_refactor = 0;
   r_valid = false;
-  Q.topLeftCorner(n, n).setIdentity();
-  q_identity = true;
+  reset_q();
   std::fill(status.begin(), status.begin() + m, Row::kPending);
   if (x0 != nullptr) {
     x.head(n) = *x0;

@@ -141,6 +141,13 @@ struct Workspace {
   // The state every attempt at a solve starts from: x = x0 (or 0), the hierarchy's own bounds,
   // no active row, Q = I, every row pending.
   void start(const Eigen::Ref<const Vector>* x0);
+  // Q = I (n × n), q_identity set: zeros, then the diagonal (Eigen's setIdentity tests every
+  // entry's position: measured in doc/benchmarks.md §1.7).
+  void reset_q() {
+    Q.topLeftCorner(n, n).setZero();
+    Q.topLeftCorner(n, n).diagonal().setOnes();
+    q_identity = true;
+  }
 
   // ---- queries
   [[nodiscard]] Index r() const { return n - k; }
