@@ -21,7 +21,7 @@ list `crowdwalk columns` writes: --columns, else report/columns.json beside RUNS
 `crowdwalk report`), else the output of `$CROWDWALK columns`), each cell beside the paper's (Table IV(a) for emergency-stop, V(a) for
 relaxed-collisions): failure rate with its 95 % Wilson interval, collisions / falls, median robot
 and person velocities at collision, and the two-proportion test of ours against the paper's
-(both taken as 100-run samples, pooled z, two-sided); then the mean |ours - paper| over the nine
+(ours with its n runs per cell, the paper's taken as 100, pooled z, two-sided); then the mean |ours - paper| over the nine
 cells and the number of cells significantly different at alpha = 0.01.
 `noise`: two bootstraps of the headline distance under "the paper and we measure the same rates".
 In each cell the common rate p_c is estimated by pooling ours and the paper's (k + k_paper) / (n + 100),
