@@ -40,6 +40,8 @@ TEST(ShippedSweeps, LoadAndExpandToTheirDocumentedSize) {
       {"crowd-models-moussaid.yaml", 1600},
       {"crowd-models-orca-share.yaml", 800},
       {"crowd-models-dense.yaml", 2400},
+      {"fidelity/s11-sample-size.yaml", 18000},
+      {"fidelity/s12-error-model-dmax06.yaml", 900},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -68,6 +70,30 @@ TEST(ShippedSweeps, PaperSweepsCarryTheIdentifiedChoices) {
   const sim::Scenario t3 = sim::load_scenario(shipped("paper-table3.yaml"));
   EXPECT_EQ(t3.perception.error_model, crowd::ErrorModel::kExact);
   EXPECT_EQ(t3.robot.max_feet_separation, 0.6);
+}
+
+// The headline's larger sample (doc/results.md) measures the shipped runs more precisely and
+// changes nothing else: its crowds 0..99 of the emergency stop and Hierarchy 2 are paper-tables'
+// runs under the same ids, with the same settings and base scenario, and crowds 100..999 are new.
+TEST(ShippedSweeps, SampleSizeSweepExtendsPaperTables) {
+  const SweepSpec tables = load_sweep(shipped("paper-tables.yaml"));
+  const SweepSpec large = load_sweep(shipped("fidelity/s11-sample-size.yaml"));
+  EXPECT_EQ(large.seed, tables.seed);
+  EXPECT_EQ(large.crowds, 1000);
+  EXPECT_EQ(sweep_base_scenario(large).robot.max_feet_separation,
+            sweep_base_scenario(tables).robot.max_feet_separation);
+  std::set<std::string> shipped_ids;
+  for (const PlannedRun& r : expand_grid(tables)) {
+    if (r.spec.strategy == "emergency-stop" || r.spec.strategy == "relaxed-collisions") shipped_ids.insert(r.id);
+  }
+  std::size_t shared = 0;
+  for (const PlannedRun& r : expand_grid(large)) {
+    SCOPED_TRACE(r.id);
+    EXPECT_EQ(shipped_ids.contains(r.id), r.spec.crowd_index < 100);
+    shared += shipped_ids.contains(r.id);
+  }
+  EXPECT_EQ(shared, shipped_ids.size());
+  EXPECT_EQ(shared, 1800u);
 }
 
 // The sweep sets both distances of a run: d0 (eq. 9, the strategy's planning margin) and the
