@@ -95,6 +95,12 @@ void Hierarchy::check_bounds(Index i) const {
 
 void Hierarchy::validate_bounds() const {
   check_layout();
+  // One pass over all bounds at once: lower <= upper holds for no NaN, and an equality needs a
+  // finite value. check_bounds, row by row, runs only to name the first bad row (it was 3 % of a
+  // warm solve of the controller's sequence, doc/benchmarks.md §1.7).
+  const auto lo = lower.array();
+  const auto up = upper.array();
+  if ((lo <= up).all() && !((lo == up) && lo.isInf()).any()) return;
   for (Index i = 0; i < num_rows(); ++i) check_bounds(i);
 }
 
