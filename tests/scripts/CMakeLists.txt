@@ -3,3 +3,7 @@ if(EXISTS /usr/bin/python3)
   add_test(NAME fidelity_compare_noise
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fidelity_compare.py)
 endif()
+if(EXISTS /usr/bin/python3)
+  add_test(NAME fidelity_between_samples
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fidelity_between_samples.py)
+endif()
