@@ -7,6 +7,7 @@
 
 #include "crowdwalk/core/error.hpp"
 #include "crowdwalk/core/random.hpp"
+#include "crowdwalk/crowd/archetypes.hpp"
 
 namespace crowdwalk::crowd {
 
@@ -37,6 +38,10 @@ Crowd generate_crowd(const CrowdSettings& settings, std::uint64_t seed) {
   Random random(seed);
   Crowd crowd;
   crowd.origin = CrowdOrigin{seed, settings};
+  if (settings.archetype != CrowdArchetype::kCrossing) {
+    crowd.people = generate_archetype_people(settings, seed);
+    return crowd;
+  }
   crowd.people.reserve(static_cast<std::size_t>(settings.size));
   const double d0 = settings.min_initial_distance;
   for (Index k = 0; k < settings.size; ++k) {

@@ -27,7 +27,7 @@ constexpr std::string_view kSettingsPrefix = "settings.";
 /// Settings added to CrowdSettings after format version 1: optional in a file (absent means the
 /// default) and not written when they have their default, so every version-1 file still reads
 /// and writes byte for byte.
-bool is_later_setting(std::string_view name) { return name == "lateral_speed_distribution"; }
+bool is_later_setting(std::string_view name) { return name == "lateral_speed_distribution" || name == "archetype"; }
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "crowdwalk/core/error.hpp"
+#include "crowdwalk/core/random.hpp"
 #include "crowdwalk/crowd/constant_velocity_model.hpp"
 #include "crowdwalk/crowd/reactive_crowd.hpp"
 #include "crowdwalk/crowd/replay_crowd.hpp"
@@ -50,6 +52,21 @@ UcyPlacement ReplaySettings::placement(double min_initial_distance) const {
   return p;
 }
 
+ReplaySettings ReplaySettings::seeded() const {
+  ReplaySettings out = *this;
+  out.start_time_spread = 0.0;
+  out.lateral_spread = 0.0;
+  if (start_time_spread == 0.0 && lateral_spread == 0.0) return out;
+  Random random(seed);
+  if (start_time_spread > 0.0) {
+    const double steps = std::floor(start_time_spread / start_time_step + 1e-9);
+    const double j = std::min(steps, std::floor(random.uniform() * (steps + 1.0)));
+    out.start_time = start_time + j * start_time_step;
+  }
+  if (lateral_spread > 0.0) out.placed_anchor.y() += random.uniform(-lateral_spread, lateral_spread);
+  return out;
+}
+
 void CrowdModelSettings::validate(const std::string& context) const {
   const auto& names = crowd_model_names();
   require(std::find(names.begin(), names.end(), model) != names.end(),
@@ -67,6 +84,12 @@ void CrowdModelSettings::validate(const std::string& context) const {
           r + ".handover: expected one of " + joined(handovers) + ", got '" + replay.handover + "'");
   require(std::isfinite(replay.handover_distance) && replay.handover_distance >= 0.0,
           r + ".handover_distance: expected a finite number >= 0, got " + format_double(replay.handover_distance));
+  for (const auto& [name, value] : {std::pair{".start_time_spread", replay.start_time_spread},
+                                    std::pair{".lateral_spread", replay.lateral_spread}}) {
+    require(std::isfinite(value) && value >= 0.0, r + name + ": expected a finite number >= 0, got " + format_double(value));
+  }
+  require(std::isfinite(replay.start_time_step) && replay.start_time_step > 0.0,
+          r + ".start_time_step: expected a finite number > 0, got " + format_double(replay.start_time_step));
   if (model == "replay") {
     require(!replay.file.empty(), r + ".file: expected the path of a UCY recording with model replay, got nothing");
   }
@@ -76,13 +99,16 @@ std::unique_ptr<CrowdModel> make_crowd_model(const CrowdModelSettings& settings,
   settings.validate();
   if (settings.model == "replay") {
     require(input.recording != nullptr, "crowd.replay.file: expected a UCY recording, got none");
-    require_replay_window(*input.recording, settings.replay.start_time, input.duration);
+    // Every seed's window must lie in the data: [start_time, start_time + spread + duration].
+    require_replay_window(*input.recording, settings.replay.start_time,
+                          settings.replay.start_time_spread + input.duration);
+    const ReplaySettings window = settings.replay.seeded();
     ReplayHandover handover;
     handover.steering = make_steering(settings, settings.replay.handover);
     handover.distance = settings.replay.handover_distance;
     handover.sees_robot = settings.sees_robot;
     handover.radius = person_radius(settings, settings.replay.handover);
-    return std::make_unique<ReplayCrowd>(*input.recording, settings.replay.placement(input.min_separation),
+    return std::make_unique<ReplayCrowd>(*input.recording, window.placement(input.min_separation),
                                          std::move(handover));
   }
   const Crowd empty;

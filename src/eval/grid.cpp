@@ -12,7 +12,8 @@
 namespace crowdwalk::eval {
 
 std::string crowd_set_folder(const CrowdSetKey& key) {
-  return "crowds/size-" + std::to_string(key.crowd_size) + "_speed-" + text::number(key.crowd_speed);
+  const std::string prefix = key.crowd_archetype == RunSpec{}.crowd_archetype ? "" : key.crowd_archetype + "_";
+  return "crowds/" + prefix + "size-" + std::to_string(key.crowd_size) + "_speed-" + text::number(key.crowd_speed);
 }
 
 namespace {
@@ -90,8 +91,10 @@ std::vector<PlannedRun> expand_grid(const SweepSpec& spec) {
 
 std::vector<CrowdSetKey> crowd_sets(const SweepSpec& spec) {
   std::vector<CrowdSetKey> sets;
-  for (const double speed : spec.grid.crowd_speed) {
-    for (const Index size : spec.grid.crowd_size) sets.push_back({size, speed});
+  for (const std::string& archetype : spec.grid.crowd_archetype) {
+    for (const double speed : spec.grid.crowd_speed) {
+      for (const Index size : spec.grid.crowd_size) sets.push_back({archetype, size, speed});
+    }
   }
   return sets;
 }

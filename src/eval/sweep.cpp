@@ -56,7 +56,7 @@ struct CrowdSets {
 
   [[nodiscard]] const crowd::Crowd& get(const RunSpec& spec) const {
     for (const auto& [key, crowds] : sets) {
-      if (key.crowd_size == spec.crowd_size && key.crowd_speed == spec.crowd_speed) {
+      if (key == CrowdSetKey::of(spec)) {
         return crowds.at(static_cast<std::size_t>(spec.crowd_index));
       }
     }
@@ -74,7 +74,7 @@ void check_crowd_set(const std::vector<crowd::Crowd>& crowds, const SweepSpec& s
     throw InvalidInput(folder.string() + ": expected " + std::to_string(spec.crowds) + " crowds (the sweep's crowds), got " +
                        std::to_string(crowds.size()));
   }
-  const crowd::CrowdSettings settings = spec.crowd_settings(key.crowd_size, key.crowd_speed);
+  const crowd::CrowdSettings settings = spec.crowd_settings(key.crowd_size, key.crowd_speed, key.crowd_archetype);
   for (std::size_t k = 0; k < crowds.size(); ++k) {
     const auto& origin = crowds[k].origin;
     const std::uint64_t seed = crowd::crowd_set_seed(spec.seed, static_cast<Index>(k));
@@ -95,7 +95,7 @@ CrowdSets prepare_crowds(const SweepSpec& spec, const fs::path& out, Manifest& m
     const std::string relative = crowd_set_folder(key);
     const fs::path folder = out / relative;
     if (!recorded) {
-      const auto crowds = crowd::generate_crowd_set(spec.crowd_settings(key.crowd_size, key.crowd_speed), spec.seed,
+      const auto crowds = crowd::generate_crowd_set(spec.crowd_settings(key.crowd_size, key.crowd_speed, key.crowd_archetype), spec.seed,
                                                     spec.crowds);
       crowd::save_crowd_set(folder, crowds);
     }
@@ -366,7 +366,7 @@ RunRow replay_run(const fs::path& dir, Index run_index, const RunnerFactory& fac
                        std::to_string(run_index));
   }
   const PlannedRun& run = runs[static_cast<std::size_t>(run_index)];
-  const CrowdSetKey key{run.spec.crowd_size, run.spec.crowd_speed};
+  const CrowdSetKey key = CrowdSetKey::of(run.spec);
   const crowd::Crowd crowd =
       crowd::load_crowd(dir / crowd_set_folder(key) / crowd::crowd_set_file_name(run.spec.crowd_index));
   std::unique_ptr<Runner> runner = factory();

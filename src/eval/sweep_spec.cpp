@@ -31,7 +31,7 @@ constexpr Index kMaxCrowds = 1'000'000;
 
 const std::vector<std::string> kTopKeys{"name", "description", "seed", "crowds", "duration", "scenario", "crowd", "grid"};
 // The CrowdSettings fields that the grid sets, not the `crowd` section.
-const std::vector<std::string> kGridCrowdFields{"size", "crowd_speed", "min_initial_distance"};
+const std::vector<std::string> kGridCrowdFields{"size", "crowd_speed", "min_initial_distance", "archetype"};
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -248,6 +248,20 @@ class Parser {
     return out;
   }
 
+  std::vector<std::string> archetypes(const YAML::Node& node, const std::string& key) const {
+    const auto list = items(node, key);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].IsScalar() || !crowd::crowd_archetype_from_string(list[i].Scalar())) {
+        fail(key + "[" + std::to_string(i) + "]: expected one of " + std::string(crowd::crowd_archetype_names()) +
+             ", got " + describe(list[i]));
+      }
+      out.push_back(list[i].Scalar());
+    }
+    distinct(out, key);
+    return out;
+  }
+
   std::vector<bool> flags(const YAML::Node& node, const std::string& key) const {
     const auto list = items(node, key);
     std::vector<bool> out;
@@ -309,6 +323,7 @@ class Parser {
       if (kind == ValueKind::kCrowdModel) return crowd_models(node, key);
       if (kind == ValueKind::kYawReference) return yaw_references(node, key);
       if (kind == ValueKind::kInteraction) return interactions(node, key);
+      if (kind == ValueKind::kArchetype) return archetypes(node, key);
     } else if constexpr (std::is_same_v<T, bool>) {
       if (kind == ValueKind::kFlag) return flags(node, key);
     } else if constexpr (std::is_same_v<T, Index>) {
@@ -357,6 +372,7 @@ class Parser {
       if (std::find(kGridCrowdFields.begin(), kGridCrowdFields.end(), name) != kGridCrowdFields.end()) {
         const char* by = std::string(name) == "size"          ? "grid.crowd_size"
                          : std::string(name) == "crowd_speed" ? "grid.crowd_speed"
+                         : std::string(name) == "archetype"   ? "grid.crowd_archetype"
                                                               : "the largest grid.d0 and grid.collision_d0";
         fail(key + ": expected no value here (" + by + " sets it), got " + describe(child));
       }
@@ -440,8 +456,12 @@ Index SweepSpec::num_runs() const {
   return runs;
 }
 
-crowd::CrowdSettings SweepSpec::crowd_settings(Index crowd_size, double crowd_speed) const {
+crowd::CrowdSettings SweepSpec::crowd_settings(Index crowd_size, double crowd_speed,
+                                               const std::string& archetype) const {
   crowd::CrowdSettings s = crowd;
+  const auto a = crowd::crowd_archetype_from_string(archetype);
+  if (!a) throw std::logic_error("SweepSpec::crowd_settings: unknown archetype '" + archetype + "'");
+  s.archetype = *a;
   s.size = crowd_size;
   s.crowd_speed = crowd_speed;
   s.min_initial_distance = grid.d0.empty() ? crowd.min_initial_distance : *std::max_element(grid.d0.begin(), grid.d0.end());
@@ -529,12 +549,14 @@ SweepSpec parse_sweep(std::string_view file_text, std::string_view source_name) 
   }
 
   // Every crowd set's generator settings must be valid (CrowdSettings::validate).
-  for (const Index m : g.crowd_size) {
-    for (const double v : g.crowd_speed) {
-      try {
-        spec.crowd_settings(m, v).validate();
-      } catch (const InvalidInput& e) {
-        p.fail(std::string("crowd: ") + e.what());
+  for (const std::string& a : g.crowd_archetype) {
+    for (const Index m : g.crowd_size) {
+      for (const double v : g.crowd_speed) {
+        try {
+          spec.crowd_settings(m, v, a).validate();
+        } catch (const InvalidInput& e) {
+          p.fail(std::string("crowd: ") + e.what());
+        }
       }
     }
   }

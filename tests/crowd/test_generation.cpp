@@ -265,7 +265,7 @@ TEST(CrowdSettings, VisitListsEveryFieldOnce) {
   CrowdSettings{}.visit([&](const char* name, const auto&) { names.emplace_back(name); });
   const std::set<std::string> unique(names.begin(), names.end());
   EXPECT_EQ(names.size(), unique.size());
-  EXPECT_EQ(names.size(), 12u);
+  EXPECT_EQ(names.size(), 13u);
   // Writing through visit changes the struct.
   CrowdSettings s;
   s.visit([](const char* name, auto& field) {

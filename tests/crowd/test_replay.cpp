@@ -3,7 +3,9 @@
 // is refused, and a replayed person handed over to ORCA or social force avoids the robot.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <sstream>
 
@@ -110,6 +112,111 @@ TEST(Replay, RefusesAWindowOutsideTheData) {
   }
   s.replay.start_time = 0.0;
   EXPECT_NO_THROW((void)make_crowd_model(s, CrowdModelInput{.recording = &rec, .duration = 0.8}));
+}
+
+// A window as a seeded model (doc/crowd.md §12): the seed draws the start on the recording's
+// samples, j·0.4 s with j uniform in {0, …, ⌊spread/step⌋}, and the lateral offset uniform in
+// [−L, L); seed k gives its window back; no spread is the window itself.
+TEST(Replay, SeededWindowsDrawTheirStartAndLateralOffsetInTheirRanges) {
+  ReplaySettings r;
+  r.start_time = 210.0;
+  r.start_time_spread = 20.0;
+  r.lateral_spread = 1.5;
+  std::vector<Index> count(51, 0);
+  double low = kInfinity, high = -kInfinity;
+  for (std::uint64_t seed = 0; seed < 5100; ++seed) {
+    r.seed = seed;
+    const ReplaySettings w = r.seeded();
+    EXPECT_EQ(w, r.seeded());  // seed k gives its window back
+    const double j = (w.start_time - 210.0) / 0.4;
+    ASSERT_NEAR(j, std::round(j), 1e-9) << seed;
+    ASSERT_GE(std::round(j), 0.0);
+    ASSERT_LE(std::round(j), 50.0);
+    EXPECT_EQ(w.start_time, 210.0 + std::round(j) * 0.4);
+    ++count[static_cast<std::size_t>(std::round(j))];
+    const double d = w.placed_anchor.y() - r.placed_anchor.y();
+    EXPECT_GE(d, -1.5);
+    EXPECT_LT(d, 1.5);
+    EXPECT_EQ(w.placed_anchor.x(), r.placed_anchor.x());
+    low = std::min(low, d);
+    high = std::max(high, d);
+    EXPECT_EQ(w.start_time_spread, 0.0);
+    EXPECT_EQ(w.lateral_spread, 0.0);
+  }
+  // 100 expected per start (σ ≈ 10): every start is drawn, none twice as often as another.
+  EXPECT_GT(*std::min_element(count.begin(), count.end()), 60);
+  EXPECT_LT(*std::max_element(count.begin(), count.end()), 140);
+  EXPECT_LT(low, -1.49);
+  EXPECT_GT(high, 1.49);
+  // Without spreads the window is the settings, whatever the seed.
+  ReplaySettings plain;
+  plain.start_time = 220.0;
+  plain.seed = 99;
+  EXPECT_EQ(plain.seeded(), plain);
+  // Spreads are checked.
+  CrowdModelSettings bad;
+  bad.replay.start_time_spread = -1.0;
+  EXPECT_THROW(bad.validate(), InvalidInput);
+  bad.replay.start_time_spread = 0.0;
+  bad.replay.start_time_step = 0.0;
+  EXPECT_THROW(bad.validate(), InvalidInput);
+}
+
+// A seeded window still replays every recorded sample of its window exactly: the start falls on
+// a sample and the lateral offset only adds δ to every y (identity placement otherwise). And the
+// whole spread must lie in the data: every seed's window is then valid.
+TEST(Replay, SeededWindowsReproduceEveryRecordedSampleExactly) {
+  const UcyRecording recording = load_ucy(kData + "crowds_zara01.txt");
+  CrowdModelSettings s;
+  s.model = "replay";
+  s.replay.file = "crowds_zara01.txt";
+  s.replay.start_time = 210.0;
+  s.replay.start_time_spread = 20.0;
+  s.replay.lateral_spread = 1.5;
+  s.replay.auto_anchor = false;
+  s.replay.anchor = Vector2::Zero();
+  s.replay.placed_anchor = Vector2::Zero();
+  s.replay.auto_rotation = false;
+  s.replay.rotation = 0.0;
+  const double duration = 20.0;
+  const RobotAgent robot{Vector2(1e3, 1e3), Vector2::Zero(), 0.25};
+  for (std::uint64_t seed = 0; seed < 6; ++seed) {
+    s.replay.seed = seed;
+    const ReplaySettings w = s.replay.seeded();
+    const double t0 = w.start_time;
+    const double delta = w.placed_anchor.y();
+    const auto model =
+        make_crowd_model(s, CrowdModelInput{.recording = &recording, .duration = duration, .min_separation = 0.0});
+    Index checked = 0, expected = 0;
+    for (int k = 0; grid_time(k) <= duration + 1e-9; ++k) {
+      if (k > 0) model->advance(grid_time(k), robot);
+      const double t = t0 + grid_time(k);
+      for (const UcyTrack& track : recording.tracks) {
+        for (const UcySample& sample : track.samples) {
+          if (std::abs(sample.time - t) > 1e-9) continue;
+          ++expected;
+          const auto it = std::find_if(model->people().begin(), model->people().end(),
+                                       [&](const Person& p) { return p.id == track.id; });
+          ASSERT_NE(it, model->people().end()) << "seed " << seed << " person " << track.id << " t = " << t;
+          ASSERT_EQ(it->position, Vector2(sample.position.x(), sample.position.y() + delta)) << "seed " << seed;
+          ASSERT_EQ(it->velocity, sample.velocity) << "seed " << seed;
+          ++checked;
+        }
+      }
+    }
+    EXPECT_EQ(checked, expected);
+    EXPECT_GT(checked, 200) << "seed " << seed;  // 20 s of Zara 01: hundreds of samples
+  }
+  // The spread reaches beyond the data: refused for every seed, before any draw.
+  s.replay.start_time = 330.0;
+  try {
+    (void)make_crowd_model(s, CrowdModelInput{.recording = &recording, .duration = duration});
+    FAIL() << "no error";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("replay window [330, 370] s: expected it within the recording's [0, "),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Replay, HandedOverPeopleAvoidTheRobot) {

@@ -192,7 +192,7 @@ TEST_F(Cli, RefusalsExitWithCodeTwoBeforeAnyRun) {
                          ": unknown key 'grid.horizons' (expected one of: strategy, horizon, fov_radius, crowd_speed, "
                          "crowd_size, uncertainty, position_error, velocity_error, error_model, d0, collision_d0, "
                          "crowd_model, sees_robot, social_force_interaction, social_force_anisotropy, "
-                         "orca_robot_share, yaw_reference, first_support, min_step_duration, max_step_duration)\n");
+                         "orca_robot_share, crowd_archetype, yaw_reference, first_support, min_step_duration, max_step_duration)\n");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
   // A horizon the controller cannot have (not a multiple of T): refused by the simulation's check.
   std::ofstream(dir_ / "odd.yaml") << "crowds: 2\nduration: 1\ngrid:\n  strategy: [emergency-stop]\n  horizon: [1.85]\n";

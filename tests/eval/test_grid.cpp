@@ -126,6 +126,13 @@ TEST(Grid, ASettingOmittedFromTheIdAtItsDefaultLeavesTheScenarioAsItWas) {
   for (const SettingInfo& s : RunSpec::settings()) {
     if (s.hashed_at_default) continue;
     SCOPED_TRACE(s.name);
+    if (std::string_view(s.scenario_key).empty()) {
+      // A setting of the stored crowd set (crowd_archetype): its default is the generator's own.
+      ASSERT_EQ(std::string_view(s.name), "crowd_archetype");
+      EXPECT_EQ(RunSpec{}.crowd_archetype, crowd::to_string(crowd::CrowdSettings{}.archetype));
+      ++checked;
+      continue;
+    }
     std::string pointer = "/" + std::string(s.scenario_key);
     std::replace(pointer.begin(), pointer.end(), '.', '/');
     const nlohmann::json::json_pointer at(pointer);
@@ -230,6 +237,56 @@ TEST(Grid, CrowdSetsAndFolders) {
   EXPECT_EQ(crowd_set_folder(sets[1]), "crowds/size-16_speed-1");
 }
 
+// The archetype is an axis of the crowd sets: crossing (the default) keeps today's folders and run
+// ids, another archetype gets its own set, folder and ids, with the same seeds (common random
+// numbers across archetypes), and its generator settings are the sweep's with that archetype.
+TEST(Grid, ArchetypeIsACrowdSetAxisThatKeepsTodaysIds) {
+  const SweepSpec without = parse_sweep("seed: 11\ncrowds: 2\ngrid:\n  strategy: [emergency-stop]\n", "wo.yaml");
+  const SweepSpec with = parse_sweep(R"(
+seed: 11
+crowds: 2
+grid:
+  strategy: [emergency-stop]
+  crowd_archetype: [crossing, group]
+  crowd_size: [16]
+)", "w.yaml");
+  const std::vector<PlannedRun> a = expand_grid(with);
+  const std::vector<PlannedRun> b = expand_grid(without);
+  ASSERT_EQ(a.size(), 4u);
+  EXPECT_EQ(a[0].id, b[0].id);
+  EXPECT_EQ(a[1].id, b[1].id);
+  EXPECT_EQ(canonical_text(a[0].spec).find("crowd_archetype"), std::string::npos);
+  EXPECT_EQ(a[2].spec.crowd_archetype, "group");
+  EXPECT_NE(canonical_text(a[2].spec).find(";crowd_archetype=group;"), std::string::npos) << canonical_text(a[2].spec);
+  EXPECT_NE(a[2].id, a[0].id);
+  EXPECT_EQ(a[2].spec.crowd_seed, a[0].spec.crowd_seed);
+  const auto sets = crowd_sets(with);
+  ASSERT_EQ(sets.size(), 2u);
+  EXPECT_EQ(crowd_set_folder(sets[0]), "crowds/size-16_speed-0.5");
+  EXPECT_EQ(crowd_set_folder(sets[1]), "crowds/group_size-16_speed-0.5");
+  EXPECT_EQ(CrowdSetKey::of(a[2].spec), sets[1]);
+  EXPECT_EQ(with.crowd_settings(16, 0.5, "group").archetype, crowd::CrowdArchetype::kGroup);
+  EXPECT_EQ(with.crowd_settings(16, 0.5).archetype, crowd::CrowdArchetype::kCrossing);
+  // Refusals: an unknown name; the archetype in the crowd section (the grid sets it); a crowd
+  // setting its generator does not read.
+  const auto message = [](const std::string& text) {
+    try {
+      (void)parse_sweep(text, "a.yaml");
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("grid:\n  strategy: [emergency-stop]\n  crowd_archetype: [spiral]\n"),
+            "a.yaml: grid.crowd_archetype[0]: expected one of " + std::string(crowd::crowd_archetype_names()) +
+                ", got 'spiral'");
+  EXPECT_EQ(message("crowd:\n  archetype: group\ngrid:\n  strategy: [emergency-stop]\n"),
+            "a.yaml: crowd.archetype: expected no value here (grid.crowd_archetype sets it), got 'group'");
+  EXPECT_EQ(message("crowd:\n  area_x_max: 12\ngrid:\n  strategy: [emergency-stop]\n  crowd_archetype: [overtaking]\n"),
+            "a.yaml: crowd: CrowdSettings::area_x_max: expected the default 11 with archetype overtaking (it draws in "
+            "its own region, doc/crowd.md §2.1), got 12");
+}
+
 TEST(Grid, Shards) {
   EXPECT_EQ(parse_shard("1/3"), (Shard{1, 3}));
   EXPECT_EQ(parse_shard("0/1"), (Shard{0, 1}));
@@ -258,7 +315,7 @@ TEST(Grid, KeysAndSizesFollowTheDeclarations) {
   EXPECT_EQ(grid_keys(), (std::vector<std::string>{"strategy", "horizon", "fov_radius", "crowd_speed", "crowd_size",
                                                    "uncertainty", "error_model", "d0", "collision_d0", "crowd_model",
                                                    "sees_robot", "social_force_interaction", "social_force_anisotropy",
-                                                   "orca_robot_share", "yaw_reference", "first_support",
+                                                   "orca_robot_share", "crowd_archetype", "yaw_reference", "first_support",
                                                    "min_step_duration", "max_step_duration"}));
   const SweepSpec sweep = parse_sweep(R"(
 crowds: 2
@@ -269,7 +326,7 @@ grid:
   velocity_error: [0, 0.05]
   sees_robot: [true, false]
 )", "k.yaml");
-  EXPECT_EQ(grid_sizes(sweep.grid), (std::vector<std::size_t>{2, 3, 1, 1, 1, 4, 1, 1, 1, 1, 2, 1, 1, 1, 1, 1, 1, 1}));
+  EXPECT_EQ(grid_sizes(sweep.grid), (std::vector<std::size_t>{2, 3, 1, 1, 1, 4, 1, 1, 1, 1, 2, 1, 1, 1, 1, 1, 1, 1, 1}));
   EXPECT_EQ(expand_grid(sweep).size(), 2u * 3u * 4u * 2u * 2u);
   EXPECT_EQ(sweep.num_runs(), 96);
 }

@@ -39,6 +39,7 @@ TEST(ShippedSweeps, LoadAndExpandToTheirDocumentedSize) {
       {"crowd-models-moussaid.yaml", 1600},
       {"crowd-models-orca-share.yaml", 800},
       {"crowd-models-dense.yaml", 2400},
+      {"crowd-models-library.yaml", 14400},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -258,6 +259,29 @@ TEST(ShippedSweeps, MoussaidSweepSharesTheSocialForceRunsOfCrowdModels) {
   EXPECT_EQ(social_force.size(), 800u);
 }
 
+// crowd-models-library.yaml's crossing runs are crowd-models.yaml's runs (crossing, the default
+// archetype, is not hashed), and its other archetypes' runs are new, on their own crowd sets.
+TEST(ShippedSweeps, LibrarySweepSharesTheCrossingRunsOfCrowdModels) {
+  std::set<std::string> crossing;
+  for (const PlannedRun& r : expand_grid(load_sweep(shipped("crowd-models.yaml")))) crossing.insert(r.id);
+  const SweepSpec library = load_sweep(shipped("crowd-models-library.yaml"));
+  Index shared = 0, other = 0;
+  for (const PlannedRun& r : expand_grid(library)) {
+    if (r.spec.crowd_archetype == "crossing") {
+      EXPECT_TRUE(crossing.contains(r.id)) << r.id;
+      ++shared;
+    } else {
+      EXPECT_FALSE(crossing.contains(r.id)) << r.id;
+      ++other;
+    }
+  }
+  EXPECT_EQ(shared, 2400);
+  EXPECT_EQ(other, 12000);
+  EXPECT_EQ(crowd_sets(library).size(), 6u);
+  EXPECT_EQ(crowd_set_folder(crowd_sets(library)[0]), "crowds/size-16_speed-0.5");
+  EXPECT_EQ(crowd_set_folder(crowd_sets(library)[5]), "crowds/group_size-16_speed-0.5");
+}
+
 // Every axis at a value other than its default, in the order of the loops: the canonical text
 // has each in its place (CanonicalTextAndIdAreGolden pins the text's form and its hash).
 TEST(ShippedSweeps, EveryAxisReachesItsColumn) {
@@ -280,6 +304,7 @@ grid:
   social_force_interaction: [moussaid]
   social_force_anisotropy: [1]
   orca_robot_share: [0.8]
+  crowd_archetype: [group]
 )", "a.yaml");
   const std::vector<PlannedRun> runs = expand_grid(sweep);
   ASSERT_EQ(runs.size(), 4u);
@@ -289,7 +314,7 @@ grid:
   EXPECT_EQ(canonical_text(r), "strategy=relaxed-all;horizon=2;fov_radius=inf;crowd_speed=1;crowd_size=8;"
                                "position_error=0.15;velocity_error=0.05;error_model=tracked;d0=0.4;collision_d0=0.45;"
                                "crowd_model=social-force;sees_robot=false;social_force_interaction=moussaid;"
-                               "orca_robot_share=0.8;crowd_index=1;crowd_seed=" +
+                               "orca_robot_share=0.8;crowd_archetype=group;crowd_index=1;crowd_seed=" +
                                    std::to_string(r.crowd_seed) + ";run_seed=" + std::to_string(r.run_seed) +
                                    ";duration=5");
   EXPECT_EQ(r.social_force_anisotropy, 1.0);

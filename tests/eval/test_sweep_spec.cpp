@@ -120,7 +120,7 @@ TEST(SweepSpec, RefusalsNameTheItem) {
   EXPECT_EQ(error_of("grid:\n  strategy: [emergency-stop]\n  horizons: [1]\n"),
             "s.yaml: unknown key 'grid.horizons' (expected one of: strategy, horizon, fov_radius, crowd_speed, "
             "crowd_size, uncertainty, position_error, velocity_error, error_model, d0, collision_d0, crowd_model, "
-            "sees_robot, social_force_interaction, social_force_anisotropy, orca_robot_share, yaw_reference, "
+            "sees_robot, social_force_interaction, social_force_anisotropy, orca_robot_share, crowd_archetype, yaw_reference, "
             "first_support, min_step_duration, max_step_duration)");
   EXPECT_EQ(error_of("grid: {strategy: [emergency-stop], error_model: [exact, noisy]}\n"),
             "s.yaml: grid.error_model[1]: expected one of redrawn, persistent, exact, tracked, got 'noisy'");

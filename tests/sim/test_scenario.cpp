@@ -89,7 +89,7 @@ TEST(Scenario, UnknownKeysAreErrors) {
   EXPECT_EQ(error_of("crowd:\n  generate:\n    speed: 1\n"),
             "test.yaml: unknown key 'crowd.generate.speed' (expected one of: size, crowd_speed, lateral_speed_stddev, "
             "clip_lateral_speed, lateral_speed_clip, lateral_speed_distribution, area_x_min, area_x_max, area_y_min, area_y_max, "
-            "min_initial_distance, max_placement_attempts)");
+            "min_initial_distance, max_placement_attempts, archetype)");
   EXPECT_EQ(error_of("perception: {radius: 4}\n"),
             "test.yaml: unknown key 'perception.radius' (expected one of: fov_radius, position_error_bound, "
             "velocity_error_bound, error_model, tracking_position_gain, tracking_velocity_gain)");

@@ -35,7 +35,10 @@ TEST(ScenarioLibrary, EveryScenarioRuns) {
   EXPECT_EQ(names, (std::set<std::string>{"bidirectional-corridor", "crossing-crowd", "crossing-crowd-goal",
                                           "dense-random-field", "dense-random-field-goal", "frontal-approach", "group",
                                           "overtaking", "perpendicular-crossing", "perpendicular-crossing-goal",
-                                          "zara01-window", "zara02-window"}));
+                                          "zara01-window", "zara02-window", "frontal-approach-seeded",
+                                          "perpendicular-crossing-seeded", "overtaking-seeded",
+                                          "bidirectional-corridor-seeded", "group-seeded", "zara01-window-seeded",
+                                          "zara02-window-seeded"}));
 }
 
 // The goal variants in full: every strategy reaches the goal of the two sparse ones, and the results

@@ -50,6 +50,8 @@ struct Crowd {
 /// settings.clip_lateral_speed); person k gets id k, position (x, y), velocity (−ṁˣ, ṁʸ).
 /// Throws crowdwalk::InvalidInput if the settings are invalid, or when a person cannot be placed
 /// in settings.max_placement_attempts tries (area (nearly) inside the disc of radius d0).
+/// Another settings.archetype than crossing draws its people by generate_archetype_people
+/// (archetypes.hpp, doc/crowd.md §2.1) instead.
 [[nodiscard]] Crowd generate_crowd(const CrowdSettings& settings, std::uint64_t seed);
 
 /// Throws crowdwalk::InvalidInput (prefixed by `what`) if a person has a negative or repeated id

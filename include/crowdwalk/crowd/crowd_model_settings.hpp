@@ -2,6 +2,7 @@
 // crowd.orca, crowd.social_force, crowd.replay), and the factory that makes the model.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -41,6 +42,15 @@ struct ReplaySettings {
   /// within handover_distance [default none: pure replay].
   std::string handover = "none";
   double handover_distance = 2.0;
+  /// A window as a seeded model (doc/crowd.md §12): seed k draws, with crowdwalk::Random(seed),
+  /// the start offset j·start_time_step, j ~ U{0, …, ⌊start_time_spread/start_time_step⌋}, then
+  /// the lateral offset δ ~ U[−lateral_spread, lateral_spread) of placed_anchor along y (the
+  /// robot's lateral placement relative to the people); each is drawn only when its spread is
+  /// > 0, so the defaults (0) are the window itself and the seed is not read.
+  std::uint64_t seed = 0;
+  double start_time_spread = 0.0;  ///< [s] ≥ 0
+  double start_time_step = 0.4;    ///< [s] > 0 [default: the UCY sample period, so that seeded starts fall on samples]
+  double lateral_spread = 0.0;     ///< [m] ≥ 0
 
   template <class F>
   void visit(F&& f) {
@@ -61,7 +71,15 @@ struct ReplaySettings {
     f("auto_rotation", s.auto_rotation);
     f("handover", s.handover);
     f("handover_distance", s.handover_distance);
+    f("seed", s.seed);
+    f("start_time_spread", s.start_time_spread);
+    f("start_time_step", s.start_time_step);
+    f("lateral_spread", s.lateral_spread);
   }
+  /// The window of this seed: start_time + j·start_time_step and placed_anchor + (0, δ), drawn as
+  /// above; the spreads of the result are 0 (it is one window). The settings themselves when
+  /// both spreads are 0.
+  [[nodiscard]] ReplaySettings seeded() const;
   /// The placement (min_initial_distance: d0).
   [[nodiscard]] UcyPlacement placement(double min_initial_distance) const;
   bool operator==(const ReplaySettings&) const = default;

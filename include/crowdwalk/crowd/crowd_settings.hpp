@@ -33,6 +33,28 @@ using crowdwalk::parse_setting;
 bool parse_setting(std::string_view text, LateralSpeedDistribution& out);
 [[nodiscard]] std::string expected_setting(const LateralSpeedDistribution&);
 
+/// What the generator draws (doc/crowd.md §2, §2.1): the paper's crossing crowd, or one of the
+/// scenario library's archetypes as a seeded stream. Added after crowd file version 1 (written
+/// only away from its default, as lateral_speed_distribution).
+enum class CrowdArchetype : std::uint8_t {
+  kCrossing,               ///< the paper's: M people over the area, toward −x (the fields below)
+  kFrontalApproach,        ///< a stream walking at the robot in its lane
+  kPerpendicularCrossing,  ///< a stream crossing the robot's path from its right, toward +y
+  kOvertaking,             ///< a stream from behind, faster than the robot, toward +x
+  kBidirectionalCorridor,  ///< two opposite streams side by side
+  kGroup,                  ///< groups of 2–4 walking abreast at the robot
+};
+
+[[nodiscard]] std::string_view to_string(CrowdArchetype archetype);
+/// The largest crowd_speed an archetype takes [m/s] (its fastest person walks at 2.5 × it).
+inline constexpr double kMaxArchetypeSpeed = 10.0;
+/// "crossing", "frontal-approach", …; nullopt for anything else.
+[[nodiscard]] std::optional<CrowdArchetype> crowd_archetype_from_string(std::string_view text);
+/// "crossing, frontal-approach, …" (messages).
+[[nodiscard]] std::string_view crowd_archetype_names();
+bool parse_setting(std::string_view text, CrowdArchetype& out);
+[[nodiscard]] std::string expected_setting(const CrowdArchetype&);
+
 /// M people placed uniformly over an axis-aligned area ahead of the robot, walking toward −x at
 /// velocity (−crowd_speed, ṁʸ), ṁʸ ~ N(0, lateral_speed_stddev) (clipped to ±lateral_speed_clip
 /// when clip_lateral_speed) or ṁʸ ~ U[−lateral_speed_clip, lateral_speed_clip]
@@ -66,6 +88,11 @@ struct CrowdSettings {
   /// Rejection sampling gives up on a person after this many rejected positions (≥ 1) and
   /// generate_crowd throws.
   Index max_placement_attempts = 10000;
+  /// What is generated [default: crossing, the paper's]. Another archetype draws its people in
+  /// its own region at speeds around crowd_speed (doc/crowd.md §2.1) and reads size, crowd_speed,
+  /// min_initial_distance and max_placement_attempts only: the crossing crowd's other fields
+  /// must keep their defaults (validate()).
+  CrowdArchetype archetype = CrowdArchetype::kCrossing;
 
   /// Calls f(name, field) for every field, in declaration order (drives files, CLI, printing).
   /// Every reader of these settings (scenario files, a sweep's crowd section, a crowd file's
@@ -101,6 +128,7 @@ struct CrowdSettings {
     f("area_y_max", self.area_y_max);
     f("min_initial_distance", self.min_initial_distance);
     f("max_placement_attempts", self.max_placement_attempts);
+    f("archetype", self.archetype);
   }
 };
 

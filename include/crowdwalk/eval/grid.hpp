@@ -10,13 +10,19 @@
 
 namespace crowdwalk::eval {
 
-/// One stored crowd set: `count` crowds of the (M, ṁˣ) pair, saved in OUT/<folder>/.
+/// One stored crowd set: `count` crowds of the (archetype, M, ṁˣ) triple, saved in OUT/<folder>/.
 struct CrowdSetKey {
+  std::string crowd_archetype = RunSpec{}.crowd_archetype;
   Index crowd_size = 16;
   double crowd_speed = 0.5;
+  /// The set a run's crowd is in.
+  [[nodiscard]] static CrowdSetKey of(const RunSpec& spec) {
+    return {spec.crowd_archetype, spec.crowd_size, spec.crowd_speed};
+  }
   bool operator==(const CrowdSetKey&) const = default;
 };
-/// "crowds/size-16_speed-0.5" (numbers in shortest round-trip form), relative to the sweep folder.
+/// "crowds/size-16_speed-0.5" (numbers in shortest round-trip form), relative to the sweep folder;
+/// another archetype than crossing prefixes its name: "crowds/group_size-8_speed-0.5".
 [[nodiscard]] std::string crowd_set_folder(const CrowdSetKey& key);
 
 /// A run of the sweep: its index in the canonical order, its id and its settings.
@@ -34,7 +40,7 @@ struct PlannedRun {
 /// if two runs had the same id (impossible for a validated sweep).
 [[nodiscard]] std::vector<PlannedRun> expand_grid(const SweepSpec& spec);
 
-/// The distinct (M, ṁˣ) sets of the sweep, in order of first use.
+/// The distinct (archetype, M, ṁˣ) sets of the sweep, in order of first use.
 [[nodiscard]] std::vector<CrowdSetKey> crowd_sets(const SweepSpec& spec);
 
 /// `--shard i/n`: the runs whose index % n == i. {0, 1} is the whole sweep.

@@ -44,6 +44,7 @@ enum class ValueKind : std::uint8_t {
   kErrorModel,          ///< a perception.error_model name
   kCrowdModel,          ///< a crowd.model name that runs on stored crowds (not replay)
   kInteraction,         ///< a crowd.social_force.interaction name
+  kArchetype,           ///< a crowd generator archetype name (crowd::CrowdArchetype)
   kUnitInterval,        ///< a number in [0, 1]
   kShare,               ///< a number in (0, 1]
   kFlag,                ///< true or false
@@ -103,6 +104,10 @@ enum class ValueKind : std::uint8_t {
     "ORCA robot share", \
     "crowd.orca.robot_share: the share of the avoidance an ORCA person takes with the robot (0.5: reciprocal, " \
     "1: alone); doc/crowd.md §10") \
+  N(crowd_archetype, std::string, "crossing", "", kAxis, kArchetype, "", "archetype", "archetype", \
+    "the crowd set's generator (`crowd.generate.archetype`): `crossing` (the paper's, Table III) or a library " \
+    "archetype drawn from the crowd's seed, `frontal-approach`, `perpendicular-crossing`, `overtaking`, " \
+    "`bidirectional-corridor`, `group` (doc/crowd.md §2.1); its crowds are `crowds/<archetype>_size-<M>_speed-<ṁˣ>/`") \
   N(yaw_reference, std::string, "none", "", kAxis, kYawReference, "controller.turning.yaw_reference", \
     "yaw reference", "yaw reference", \
     "controller.turning.yaw_reference: turning feet (doc/walking.md §2), `none` (the paper's feet at yaw 0), " \

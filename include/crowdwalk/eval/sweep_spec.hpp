@@ -68,8 +68,10 @@ struct SweepSpec {
 
   /// Number of runs: the product of the grid's sizes × crowds.
   [[nodiscard]] Index num_runs() const;
-  /// The generator settings of the (M, ṁˣ) set.
-  [[nodiscard]] crowd::CrowdSettings crowd_settings(Index crowd_size, double crowd_speed) const;
+  /// The generator settings of the (archetype, M, ṁˣ) set (an archetype name of
+  /// crowd::CrowdArchetype, checked by parse_sweep).
+  [[nodiscard]] crowd::CrowdSettings crowd_settings(Index crowd_size, double crowd_speed,
+                                                    const std::string& archetype = RunSpec{}.crowd_archetype) const;
   /// The sweep hash: SHA-256 of the sweep text, or, with a base scenario, SHA-256 of
   /// "<SHA-256 of the sweep text>\n<SHA-256 of the scenario text>\n". Shards of one sweep share it.
   [[nodiscard]] std::string hash() const;

@@ -1,0 +1,31 @@
+# A window of the UCY Zara 01 recording (data/ucy, Lerner, Chrysanthou, Lischinski 2007) as a seeded
+# model: seed 7 draws the start within [210, 230] s (on the recording's 0.4 s samples) and the
+# people's lateral offset from the robot within ±1.5 m; then replayed for 20 s as zara01-window.yaml.
+#
+#   crowdwalk compare scenarios/library/zara01-window-seeded.yaml
+#   crowdwalk run scenarios/library/zara01-window-seeded.yaml --out runs/zara01-window-seeded
+#
+# The people move by crowd.model: constant-velocity (the paper's, default), orca or social-force
+# (doc/crowd.md §9-11); sees_robot: false makes reactive people ignore the robot as in the paper.
+controller:
+  horizon: 1.8
+  reference_velocity: [0.5, 0]
+simulation:
+  duration: 20
+crowd:
+  model: replay
+  sees_robot: true
+  replay:
+    file: ../../data/ucy/crowds_zara01.txt
+    start_time: 210
+    seed: 7                 # the window's variant (doc/crowd.md §12): with the spreads below, seed k starts
+    start_time_spread: 20   # at 210 + 0.4 j s, j ~ U{0, ..., 50}, and moves the people by U[-1.5, 1.5) m along y
+    lateral_spread: 1.5
+    placed_anchor: [9, 0]
+    handover: none          # orca or social-force: people within handover_distance react
+    handover_distance: 2
+perception:
+  fov_radius: 4
+strategy:
+  name: relaxed-collisions
+  min_separation: 0.5
