@@ -200,18 +200,24 @@ class Parser {
     return out;
   }
 
-  std::vector<std::string> yaw_references(const YAML::Node& node, const std::string& key) const {
+  // A list of distinct names of an enum: from_string accepts each, `names` lists them (messages).
+  template <class FromString>
+  std::vector<std::string> enum_names(const YAML::Node& node, const std::string& key, FromString from_string,
+                                      std::string_view names) const {
     const auto list = items(node, key);
     std::vector<std::string> out;
     for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].IsScalar() || !walking::yaw_reference_from_string(list[i].Scalar())) {
-        fail(key + "[" + std::to_string(i) + "]: expected one of " + std::string(walking::yaw_reference_names()) +
-             ", got " + describe(list[i]));
+      if (!list[i].IsScalar() || !from_string(list[i].Scalar())) {
+        fail(key + "[" + std::to_string(i) + "]: expected one of " + std::string(names) + ", got " + describe(list[i]));
       }
       out.push_back(list[i].Scalar());
     }
     distinct(out, key);
     return out;
+  }
+
+  std::vector<std::string> yaw_references(const YAML::Node& node, const std::string& key) const {
+    return enum_names(node, key, walking::yaw_reference_from_string, walking::yaw_reference_names());
   }
 
   std::vector<std::string> crowd_models(const YAML::Node& node, const std::string& key) const {
@@ -249,17 +255,7 @@ class Parser {
   }
 
   std::vector<std::string> archetypes(const YAML::Node& node, const std::string& key) const {
-    const auto list = items(node, key);
-    std::vector<std::string> out;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      if (!list[i].IsScalar() || !crowd::crowd_archetype_from_string(list[i].Scalar())) {
-        fail(key + "[" + std::to_string(i) + "]: expected one of " + std::string(crowd::crowd_archetype_names()) +
-             ", got " + describe(list[i]));
-      }
-      out.push_back(list[i].Scalar());
-    }
-    distinct(out, key);
-    return out;
+    return enum_names(node, key, crowd::crowd_archetype_from_string, crowd::crowd_archetype_names());
   }
 
   std::vector<bool> flags(const YAML::Node& node, const std::string& key) const {
