@@ -14,6 +14,8 @@
     compare.py same RUNS_A RUNS_B   (every run of A is in B with the same run id and the same row,
                                      apart from run_index and the solver's timings)
     Every command takes --crowds N first: only the runs of crowds 0..N-1 (for `same`, of A).
+    A RUNS_CSV may be several joined by "+" (e.g. two sweeps of the same crowds with different
+    strategies), read as one; a run id given twice is refused.
 
 `tables`: one table per group of the settings that vary besides the uncertainty pair (or the
 `--by` columns; the settings are the declared ones that are not per crowd, read from the column
@@ -519,6 +521,18 @@ def same(rows_a, rows_b):
         sys.exit(1)
 
 
+def read_joined(paths):
+    """The rows of one runs.csv, or of several joined by "+", each run id once."""
+    rows, seen = [], set()
+    for path in paths.split("+"):
+        for r in read(path):
+            if r["run_id"] in seen:
+                sys.exit(f"compare.py: {path}: expected each run once over {paths}, got run id {r['run_id']} again")
+            seen.add(r["run_id"])
+            rows.append(r)
+    return rows
+
+
 def first_crowds(rows, value):
     try:
         n = int(value)
@@ -535,12 +549,12 @@ def main(argv):
         crowds, argv = argv[2], argv[:1] + argv[3:]
     if len(argv) < 3 or argv[1] not in ("tables", "fig4", "claims", "early", "falls", "noise", "same"):
         sys.exit(__doc__)
-    load = (lambda path: first_crowds(read(path), crowds)) if crowds is not None else read
+    load = (lambda path: first_crowds(read_joined(path), crowds)) if crowds is not None else read_joined
     if argv[1] in ("falls", "same"):
         if len(argv) != 4:
             sys.exit(__doc__)
         if argv[1] == "same":  # --crowds selects A's runs: a larger sweep's first crowds
-            same(load(argv[2]), read(argv[3]))
+            same(load(argv[2]), read_joined(argv[3]))
         else:
             falls(load(argv[2]), load(argv[3]))
         return

@@ -6,7 +6,8 @@
 #   scripts/fidelity/study.sh STEP     STEP: error-model | after-stop | dmax | d0 |
 #                                            lateral-speeds | area | first-support |
 #                                            stop-in-feasibility | initial-state | fig4 |
-#                                            held-out | sample-size | error-model-dmax06 | all
+#                                            held-out | sample-size | sample-size-claims |
+#                                            error-model-dmax06 | all
 #
 # Environment: CROWDWALK (the program, default build/apps/crowdwalk/crowdwalk), OUT (the study's
 # sweep folders, default runs/fidelity), JOBS (default 2).
@@ -134,6 +135,12 @@ step() {
       compare early "$s11"
       echo "## the claims that need only EM and H2 (1, 2, 5, 8, 9), 1000 crowds"
       compare claims "$s11" ;;
+    sample-size-claims)  # 11. the claims 1-9 on 1000 crowds: s11 (EM, H2) with s13 (deferrable stop, H3)
+      sweep s11-sample-size.yaml s11-sample-size
+      sweep s13-sample-size-others.yaml s13-sample-size-others
+      compare claims "$out/s11-sample-size/runs.csv+$out/s13-sample-size-others/runs.csv"
+      compare tables "$out/s13-sample-size-others/runs.csv" --strategy deferrable-stop --by ""
+      compare tables "$out/s13-sample-size-others/runs.csv" --strategy relaxed-all --by "" ;;
     error-model-dmax06)  # 1 again, at D_max = 0.6 m: persistent vs exact on Table IV(a)
       sweep ../paper-tables.yaml tables
       sweep s12-error-model-dmax06.yaml s12-error-model-dmax06
@@ -145,10 +152,10 @@ step() {
       /usr/bin/python3 "$root/scripts/gait/paired.py" "$out/tables" "$out/s12-error-model-dmax06" --strategy emergency-stop ;;
     all)
       for s in error-model after-stop dmax d0 lateral-speeds area first-support stop-in-feasibility initial-state fig4 \
-               held-out sample-size error-model-dmax06; do
+               held-out sample-size sample-size-claims error-model-dmax06; do
         echo "# step $s"; step "$s"
       done ;;
-    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, stop-in-feasibility, initial-state, fig4, held-out, sample-size, error-model-dmax06 or all)" >&2
+    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, stop-in-feasibility, initial-state, fig4, held-out, sample-size, sample-size-claims, error-model-dmax06 or all)" >&2
        exit 2 ;;
   esac
 }

@@ -42,6 +42,7 @@ TEST(ShippedSweeps, LoadAndExpandToTheirDocumentedSize) {
       {"crowd-models-dense.yaml", 2400},
       {"fidelity/s11-sample-size.yaml", 18000},
       {"fidelity/s12-error-model-dmax06.yaml", 900},
+      {"fidelity/s13-sample-size-others.yaml", 18000},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

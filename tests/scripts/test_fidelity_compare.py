@@ -133,3 +133,23 @@ except SystemExit as e:
     if e.code != 1:
         fail(f"`same` on a changed row: expected exit 1, got {e.code}")
 print("ok: same")
+
+# "+"-joined runs files read as one; a run given twice is refused.
+import csv, tempfile
+with tempfile.TemporaryDirectory() as tmp:
+    paths = []
+    for name, part in (("a", rows[:900]), ("b", rows[900:])):
+        paths.append(os.path.join(tmp, name + ".csv"))
+        with open(paths[-1], "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(part[0]))
+            w.writeheader()
+            w.writerows(part)
+    if [r["run_id"] for r in compare.read_joined("+".join(paths))] != [r["run_id"] for r in rows]:
+        fail("a+b does not read as the rows of a then b")
+    try:
+        compare.read_joined(paths[0] + "+" + paths[0])
+        fail("a+a is accepted")
+    except SystemExit as e:
+        if "again" not in str(e.code):
+            fail(f"a+a: expected an error naming the repeated run, got {e.code}")
+print("ok: joined runs files")
