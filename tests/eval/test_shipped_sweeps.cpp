@@ -43,6 +43,7 @@ TEST(ShippedSweeps, LoadAndExpandToTheirDocumentedSize) {
       {"crowd-models-library.yaml", 14400},
       {"fidelity/s11-sample-size.yaml", 18000},
       {"fidelity/s12-error-model-dmax06.yaml", 900},
+      {"fidelity/s13-sample-size-others.yaml", 18000},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
