@@ -34,11 +34,16 @@ TEST(ShippedSweeps, LoadAndExpandToTheirDocumentedSize) {
       {"gait/paper-tables-first-support.yaml", 3600},
       {"gait/paper-tables-adaptive.yaml", 3600},
       {"gait/paper-tables-adaptive-exact.yaml", 400},
+      {"gait/paper-tables-adaptive-drr.yaml", 2700},
       {"gait/paper-tables-turning-away.yaml", 3600},
       {"gait/paper-tables-turning-away-exact.yaml", 400},
       {"crowd-models-moussaid.yaml", 1600},
       {"crowd-models-orca-share.yaml", 800},
       {"crowd-models-dense.yaml", 2400},
+      {"crowd-models-library.yaml", 14400},
+      {"fidelity/s11-sample-size.yaml", 18000},
+      {"fidelity/s12-error-model-dmax06.yaml", 900},
+      {"fidelity/s13-sample-size-others.yaml", 18000},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);
@@ -67,6 +72,30 @@ TEST(ShippedSweeps, PaperSweepsCarryTheIdentifiedChoices) {
   const sim::Scenario t3 = sim::load_scenario(shipped("paper-table3.yaml"));
   EXPECT_EQ(t3.perception.error_model, crowd::ErrorModel::kExact);
   EXPECT_EQ(t3.robot.max_feet_separation, 0.6);
+}
+
+// The headline's larger sample (doc/results.md) measures the shipped runs more precisely and
+// changes nothing else: its crowds 0..99 of the emergency stop and Hierarchy 2 are paper-tables'
+// runs under the same ids, with the same settings and base scenario, and crowds 100..999 are new.
+TEST(ShippedSweeps, SampleSizeSweepExtendsPaperTables) {
+  const SweepSpec tables = load_sweep(shipped("paper-tables.yaml"));
+  const SweepSpec large = load_sweep(shipped("fidelity/s11-sample-size.yaml"));
+  EXPECT_EQ(large.seed, tables.seed);
+  EXPECT_EQ(large.crowds, 1000);
+  EXPECT_EQ(sweep_base_scenario(large).robot.max_feet_separation,
+            sweep_base_scenario(tables).robot.max_feet_separation);
+  std::set<std::string> shipped_ids;
+  for (const PlannedRun& r : expand_grid(tables)) {
+    if (r.spec.strategy == "emergency-stop" || r.spec.strategy == "relaxed-collisions") shipped_ids.insert(r.id);
+  }
+  std::size_t shared = 0;
+  for (const PlannedRun& r : expand_grid(large)) {
+    SCOPED_TRACE(r.id);
+    EXPECT_EQ(shipped_ids.contains(r.id), r.spec.crowd_index < 100);
+    shared += shipped_ids.contains(r.id);
+  }
+  EXPECT_EQ(shared, shipped_ids.size());
+  EXPECT_EQ(shared, 1800u);
 }
 
 // The sweep sets both distances of a run: d0 (eq. 9, the strategy's planning margin) and the
@@ -258,6 +287,29 @@ TEST(ShippedSweeps, MoussaidSweepSharesTheSocialForceRunsOfCrowdModels) {
   EXPECT_EQ(social_force.size(), 800u);
 }
 
+// crowd-models-library.yaml's crossing runs are crowd-models.yaml's runs (crossing, the default
+// archetype, is not hashed), and its other archetypes' runs are new, on their own crowd sets.
+TEST(ShippedSweeps, LibrarySweepSharesTheCrossingRunsOfCrowdModels) {
+  std::set<std::string> crossing;
+  for (const PlannedRun& r : expand_grid(load_sweep(shipped("crowd-models.yaml")))) crossing.insert(r.id);
+  const SweepSpec library = load_sweep(shipped("crowd-models-library.yaml"));
+  Index shared = 0, other = 0;
+  for (const PlannedRun& r : expand_grid(library)) {
+    if (r.spec.crowd_archetype == "crossing") {
+      EXPECT_TRUE(crossing.contains(r.id)) << r.id;
+      ++shared;
+    } else {
+      EXPECT_FALSE(crossing.contains(r.id)) << r.id;
+      ++other;
+    }
+  }
+  EXPECT_EQ(shared, 2400);
+  EXPECT_EQ(other, 12000);
+  EXPECT_EQ(crowd_sets(library).size(), 6u);
+  EXPECT_EQ(crowd_set_folder(crowd_sets(library)[0]), "crowds/size-16_speed-0.5");
+  EXPECT_EQ(crowd_set_folder(crowd_sets(library)[5]), "crowds/group_size-16_speed-0.5");
+}
+
 // Every axis at a value other than its default, in the order of the loops: the canonical text
 // has each in its place (CanonicalTextAndIdAreGolden pins the text's form and its hash).
 TEST(ShippedSweeps, EveryAxisReachesItsColumn) {
@@ -280,6 +332,7 @@ grid:
   social_force_interaction: [moussaid]
   social_force_anisotropy: [1]
   orca_robot_share: [0.8]
+  crowd_archetype: [group]
 )", "a.yaml");
   const std::vector<PlannedRun> runs = expand_grid(sweep);
   ASSERT_EQ(runs.size(), 4u);
@@ -289,7 +342,7 @@ grid:
   EXPECT_EQ(canonical_text(r), "strategy=relaxed-all;horizon=2;fov_radius=inf;crowd_speed=1;crowd_size=8;"
                                "position_error=0.15;velocity_error=0.05;error_model=tracked;d0=0.4;collision_d0=0.45;"
                                "crowd_model=social-force;sees_robot=false;social_force_interaction=moussaid;"
-                               "orca_robot_share=0.8;crowd_index=1;crowd_seed=" +
+                               "orca_robot_share=0.8;crowd_archetype=group;crowd_index=1;crowd_seed=" +
                                    std::to_string(r.crowd_seed) + ";run_seed=" + std::to_string(r.run_seed) +
                                    ";duration=5");
   EXPECT_EQ(r.social_force_anisotropy, 1.0);
