@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""The scenario library (scenarios/library/*.yaml) with each gait option against the paper's gait,
+"""The scenario library (scenarios/library/*.yaml but the *-seeded ones, the 12 hand-made, replayed
+and generated scenarios) with each gait option against the paper's gait,
 scenario by scenario and strategy by strategy (issue 19's paired evidence "on the crowd library").
 
     library.py CROWDWALK OUT_DIR
@@ -58,6 +59,8 @@ def main(argv):
     results = {}  # (option, scenario, strategy) -> summary
     for path in sorted(glob.glob(os.path.join(library, "*.yaml"))):
         name = os.path.splitext(os.path.basename(path))[0]
+        if name.endswith("-seeded"):
+            continue  # one crowd of a seeded archetype: those are swept (scenarios/crowd-models-library.yaml)
         text = open(path).read()
         for option, insert in OPTIONS.items():
             d = os.path.join(out, option, name)
