@@ -7,7 +7,7 @@
 #                                            lateral-speeds | area | first-support |
 #                                            stop-in-feasibility | initial-state | fig4 |
 #                                            held-out | sample-size | sample-size-claims |
-#                                            error-model-dmax06 | all
+#                                            error-model-dmax06 | between-samples | all
 #
 # Environment: CROWDWALK (the program, default build/apps/crowdwalk/crowdwalk), OUT (the study's
 # sweep folders, default runs/fidelity), JOBS (default 2).
@@ -150,12 +150,18 @@ step() {
       compare tables "$out/s12-error-model-dmax06/runs.csv" --strategy emergency-stop --by ""
       echo "## paired run by run (A: exact, B: persistent)"
       /usr/bin/python3 "$root/scripts/gait/paired.py" "$out/tables" "$out/s12-error-model-dmax06" --strategy emergency-stop ;;
+    between-samples)  # what a collision test between the 0.1 s samples would count (cell (0, 0), 1000 crowds)
+      sweep s11-sample-size.yaml s11-sample-size
+      for tol in 0.001 0; do
+        CROWDWALK="$cw" /usr/bin/python3 "$here/between_samples.py" "$out/s11-sample-size" --crowds 1000 \
+          --tolerance "$tol" --keep "$out/between-samples"
+      done ;;
     all)
       for s in error-model after-stop dmax d0 lateral-speeds area first-support stop-in-feasibility initial-state fig4 \
-               held-out sample-size sample-size-claims error-model-dmax06; do
+               held-out sample-size sample-size-claims error-model-dmax06 between-samples; do
         echo "# step $s"; step "$s"
       done ;;
-    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, stop-in-feasibility, initial-state, fig4, held-out, sample-size, sample-size-claims, error-model-dmax06 or all)" >&2
+    *) echo "unknown step '$1' (expected error-model, after-stop, dmax, d0, lateral-speeds, area, first-support, stop-in-feasibility, initial-state, fig4, held-out, sample-size, sample-size-claims, error-model-dmax06, between-samples or all)" >&2
        exit 2 ;;
   esac
 }
