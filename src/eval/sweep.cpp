@@ -86,19 +86,35 @@ void check_crowd_set(const std::vector<crowd::Crowd>& crowds, const SweepSpec& s
   }
 }
 
-/// Loads (or generates and saves) every crowd set; fills the manifest's crowd file hashes.
-CrowdSets prepare_crowds(const SweepSpec& spec, const fs::path& out, Manifest& manifest, bool& manifest_changed) {
+/// Every crowd set of the sweep drawn in memory, in crowd_sets() order; a set that cannot be drawn
+/// (a grid cell too dense for its archetype) is refused with the sweep file and the set's folder.
+std::vector<std::vector<crowd::Crowd>> draw_crowd_sets(const SweepSpec& spec) {
+  std::vector<std::vector<crowd::Crowd>> sets;
+  for (const CrowdSetKey& key : crowd_sets(spec)) {
+    try {
+      sets.push_back(crowd::generate_crowd_set(spec.crowd_settings(key.crowd_size, key.crowd_speed, key.crowd_archetype),
+                                               spec.seed, spec.crowds));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(spec.source + ": the crowds of " + crowd_set_folder(key) + ": " + e.what());
+    }
+  }
+  return sets;
+}
+
+/// Loads (or saves the drawn) crowd sets; fills the manifest's crowd file hashes. `drawn` holds the
+/// sets of a folder that had no manifest when the sweep started (draw_crowd_sets), else nothing.
+CrowdSets prepare_crowds(const SweepSpec& spec, const fs::path& out, Manifest& manifest, bool& manifest_changed,
+                         std::vector<std::vector<crowd::Crowd>> drawn) {
   CrowdSets result;
   const bool recorded = !manifest.crowd_files.empty();
+  if (!recorded && drawn.empty()) drawn = draw_crowd_sets(spec);
   std::vector<CrowdFileHash> hashes;
+  std::size_t set_index = 0;
   for (const CrowdSetKey& key : crowd_sets(spec)) {
     const std::string relative = crowd_set_folder(key);
     const fs::path folder = out / relative;
-    if (!recorded) {
-      const auto crowds = crowd::generate_crowd_set(spec.crowd_settings(key.crowd_size, key.crowd_speed, key.crowd_archetype), spec.seed,
-                                                    spec.crowds);
-      crowd::save_crowd_set(folder, crowds);
-    }
+    if (!recorded) crowd::save_crowd_set(folder, drawn.at(set_index));
+    ++set_index;
     std::vector<crowd::Crowd> crowds = crowd::load_crowd_set(folder);
     check_crowd_set(crowds, spec, key, folder);
     for (Index k = 0; k < spec.crowds; ++k) {
@@ -196,6 +212,10 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   for (const PlannedRun& run : runs) {
     if (shard.contains(run.index)) mine.push_back(&run);
   }
+  // ... and a new sweep's crowds are drawn before its folder is made, so that a crowd that cannot
+  // be drawn leaves no folder behind.
+  std::vector<std::vector<crowd::Crowd>> drawn;
+  if (!fs::exists(options.out / "manifest.json")) drawn = draw_crowd_sets(spec);
 
   // 2. The folder: new, or this sweep's and shard's.
   const fs::path out = options.out;
@@ -220,7 +240,7 @@ SweepResult run_sweep(const SweepSpec& spec, const SweepOptions& options, const 
   }
 
   // 3. The crowds, stored once.
-  const CrowdSets crowds = prepare_crowds(spec, out, manifest, manifest_changed);
+  const CrowdSets crowds = prepare_crowds(spec, out, manifest, manifest_changed, std::move(drawn));
   if (manifest_changed) write_file_atomically(manifest_path, manifest.to_json());
 
   // 4. The journal: what is done already.

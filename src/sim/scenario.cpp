@@ -176,7 +176,12 @@ crowd::Crowd Scenario::make_crowd() const {
     case CrowdKind::kFile:
       return crowd::load_crowd(crowd_path());
     case CrowdKind::kGenerated:
-      return crowd::generate_crowd(crowd.generate, crowd_seed(simulation.seed));
+      try {
+        return crowd::generate_crowd(crowd.generate, crowd_seed(simulation.seed));
+      } catch (const InvalidInput& e) {
+        // A crowd that cannot be drawn is a bad setting of this file's crowd.generate: say where.
+        throw InvalidInput(source + ": crowd.generate: " + e.what());
+      }
   }
   return {};
 }

@@ -433,6 +433,33 @@ TEST_F(Sweep, ImpossibleRunIsRefusedBeforeAnyRunStarts) {
   EXPECT_FALSE(fs::exists(root_ / "a"));
 }
 
+// A grid cell whose crowds cannot be drawn (too many people for the archetype's region) is refused
+// with the sweep file and the crowd set, before the sweep's folder is made.
+TEST_F(Sweep, UndrawableCrowdIsRefusedBeforeTheFolderIsMade) {
+  spec_ = parse_sweep(R"(name: dense
+seed: 5
+crowds: 2
+duration: 3
+grid:
+  strategy: [emergency-stop]
+  crowd_size: [200]
+  crowd_archetype: [frontal-approach]
+)",
+                      "dense.yaml");
+  try {
+    run("a");
+    FAIL() << "no exception";
+  } catch (const InvalidInput& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind("dense.yaml: the crowds of crowds/frontal-approach_size-200_speed-0.5: generate_crowd: "
+                            "archetype frontal-approach, person ",
+                            0),
+              0u)
+        << message;
+  }
+  EXPECT_FALSE(fs::exists(root_ / "a"));
+}
+
 TEST_F(Sweep, BadRecordFromTheRunnerStopsTheSweep) {
   struct Liar final : Runner {
     void check(const RunSpec&) const override {}

@@ -224,6 +224,23 @@ TEST(Scenario, CrowdPerceptionAndStrategySections) {
   EXPECT_EQ(f.crowd_path(), std::filesystem::path("scenarios/crowds/a.csv"));
 }
 
+// A generated crowd that cannot be drawn (too many people for the archetype's region) is refused
+// with the file and the key, then the generator's own reason.
+TEST(Scenario, AnUndrawableCrowdNamesTheFileAndKey) {
+  const Scenario s = parse_scenario(
+      "crowd:\n  generate: {size: 200, archetype: frontal-approach, max_placement_attempts: 100}\n  seed: 3\n",
+      "dir/dense.yaml");
+  try {
+    (void)s.make_crowd();
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("dir/dense.yaml: crowd.generate: generate_crowd: archetype frontal-approach, person ", 0), 0U)
+        << what;
+    EXPECT_NE(what.find("(reduce size)"), std::string::npos) << what;
+  }
+}
+
 TEST(Scenario, CrowdPerceptionAndStrategyErrors) {
   EXPECT_EQ(error_of("crowd: {file: a.csv, generate: {size: 3}}\n"),
             "test.yaml: crowd.generate: expected nothing with a stored crowd (crowd.file), got a value");
