@@ -52,6 +52,10 @@ UcyPlacement ReplaySettings::placement(double min_initial_distance) const {
   return p;
 }
 
+namespace {
+constexpr double kMaxSeededStarts = 9007199254740992.0;  // 2^53
+}  // namespace
+
 ReplaySettings ReplaySettings::seeded() const {
   ReplaySettings out = *this;
   out.start_time_spread = 0.0;
@@ -90,6 +94,12 @@ void CrowdModelSettings::validate(const std::string& context) const {
   }
   require(std::isfinite(replay.start_time_step) && replay.start_time_step > 0.0,
           r + ".start_time_step: expected a finite number > 0, got " + format_double(replay.start_time_step));
+  // seeded() draws the start index from one uniform double (53 bits): more starts than 2^53 cannot
+  // all be drawn, and a step so small that spread / step overflows would give an infinite start.
+  require(replay.start_time_spread / replay.start_time_step <= kMaxSeededStarts,
+          r + ".start_time_step: expected a step giving at most 2^53 starts in start_time_spread (spread / step <= " +
+              format_double(kMaxSeededStarts) + "), got spread " + format_double(replay.start_time_spread) +
+              " s and step " + format_double(replay.start_time_step) + " s");
   if (model == "replay") {
     require(!replay.file.empty(), r + ".file: expected the path of a UCY recording with model replay, got nothing");
   }

@@ -160,6 +160,20 @@ TEST(Replay, SeededWindowsDrawTheirStartAndLateralOffsetInTheirRanges) {
   bad.replay.start_time_spread = 0.0;
   bad.replay.start_time_step = 0.0;
   EXPECT_THROW(bad.validate(), InvalidInput);
+  // A step so small that the starts outnumber what one uniform draw can reach (spread / step
+  // overflows to inf at the smallest denormal) is refused by name, not turned into an infinite start.
+  bad.replay.start_time_spread = 20.0;
+  bad.replay.start_time_step = 5e-324;
+  try {
+    bad.validate();
+    ADD_FAILURE() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("replay.start_time_step: expected a step giving at most 2^53 starts"),
+              std::string::npos)
+        << e.what();
+  }
+  bad.replay.start_time_step = 20.0 / 9007199254740992.0;  // spread / step = 2^53: allowed
+  EXPECT_NO_THROW(bad.validate());
 }
 
 // A seeded window still replays every recorded sample of its window exactly: the start falls on
