@@ -24,16 +24,19 @@ std::string_view to_string(YawReference reference) {
   return "unknown";
 }
 
+namespace {
+constexpr YawReference kYawReferences[] = {YawReference::kNone, YawReference::kReferenceVelocity,
+                                           YawReference::kPlannedVelocity, YawReference::kFixed,
+                                           YawReference::kAwayFromCollision};
+}  // namespace
+
 std::optional<YawReference> yaw_reference_from_string(std::string_view text) {
-  for (const auto r : {YawReference::kNone, YawReference::kReferenceVelocity, YawReference::kPlannedVelocity,
-                       YawReference::kFixed, YawReference::kAwayFromCollision}) {
-    if (text == to_string(r)) return r;
-  }
-  return std::nullopt;
+  return named_value(text, kYawReferences);
 }
 
 std::string_view yaw_reference_names() {
-  return "none, reference_velocity, planned_velocity, fixed, away_from_collision";
+  static const std::string names = names_of(kYawReferences);
+  return names;
 }
 
 bool parse_setting(std::string_view text, YawReference& out) { return parse_named(text, out, yaw_reference_from_string); }
