@@ -267,7 +267,8 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
                                         controller_.turning.yaw_reference == YawReference::kPlannedVelocity);
     const auto x = warm_x_.head(problem_.num_variables());
     const std::span<const lexls::RowState> guess(warm_ws_.data(), warm_ws_.size());
-    solver_.solve(hierarchy_, lexls::WarmStart{x, guess, memory_[warm_from_].levels_conflict, stop});
+    const lexls::WarmStart warm{x, guess, memory_[warm_from_].levels_conflict, stop};
+    run_solver(&warm);
     extract_plan();
     const Index stopped = plan_.info.stopped_at_level;
     bool unsatisfied = false;
@@ -276,18 +277,24 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
       // The solver's conflict (its feasibility tolerances) and this controller's satisfaction
       // tolerance disagree: the plan may be used, so it must be the full solve's.
       const lexls::Info first = plan_.info;
-      solver_.solve(hierarchy_, lexls::WarmStart{x, guess, memory_[warm_from_].levels_conflict, false});
+      const lexls::WarmStart full{x, guess, memory_[warm_from_].levels_conflict, false};
+      run_solver(&full);
       extract_plan();
       plan_.info.iterations += first.iterations;
       plan_.info.solve_time_us += first.solve_time_us;
     }
   } else {
-    solver_.solve(hierarchy_);
+    run_solver(nullptr);
     extract_plan();
   }
   remember();
   solved_ = true;
   return plan_;
+}
+
+void WalkingMpc::run_solver(const lexls::WarmStart* warm) {
+  const lexls::Result& result = warm != nullptr ? solver_.solve(hierarchy_, *warm) : solver_.solve(hierarchy_);
+  if (solve_observer_) solve_observer_(SolveCall{hierarchy_, warm, result});
 }
 
 void WalkingMpc::extract_plan() {

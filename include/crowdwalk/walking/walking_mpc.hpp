@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -51,6 +52,16 @@ struct Plan {
   /// The planned landing of the swing foot: the first variable footstep, if any.
   [[nodiscard]] const PlannedFootstep* next_footstep() const { return footsteps.empty() ? nullptr : &footsteps[0]; }
 };
+
+/// One call of the solver as WalkingMpc::solve made it: the hierarchy, the warm start (nullptr for a
+/// cold solve) and the answer. For an observer that re-solves a control cycle in isolation
+/// (benchmarks/bench_lexls_sweeps.cpp); valid only during the call.
+struct SolveCall {
+  const lexls::Hierarchy& hierarchy;
+  const lexls::WarmStart* warm;
+  const lexls::Result& result;
+};
+using SolveObserver = std::function<void(const SolveCall&)>;
 
 /// Build once, then call solve() every cycle. The control step does not allocate once its
 /// buffers have grown to the largest sizes met (except inside lexls::Hierarchy::resize, see
@@ -102,6 +113,11 @@ class WalkingMpc {
   /// Forgets the previous plan (the next solve is cold); the layout and blocks are kept.
   void reset();
 
+  /// Calls `observer` after every solve of the solver (each of a cycle's solves; an empty function
+  /// removes it). It sees, and changes, nothing of the controller's state, so it is set through a
+  /// const controller (sim::Simulation::controller()); reset() keeps it.
+  void observe_solves(SolveObserver observer) const { solve_observer_ = std::move(observer); }
+
   [[nodiscard]] Index num_samples() const { return preview_.num_samples(); }
   [[nodiscard]] const RobotSettings& robot() const { return robot_; }
   [[nodiscard]] const ControllerSettings& controller() const { return controller_; }
@@ -147,6 +163,8 @@ class WalkingMpc {
   [[nodiscard]] double turning_target(const RobotState& state, const Vector2& reference_velocity,
                                       double given_yaw) const;
   void prepare_warm_start();
+  /// solver_.solve, cold (warm == nullptr) or warm, then the solve observer.
+  void run_solver(const lexls::WarmStart* warm);
   void extract_plan();
   void remember();
 
@@ -172,6 +190,7 @@ class WalkingMpc {
   bool solved_ = false;
   double build_time_us_ = 0.0;
   Plan plan_;
+  mutable SolveObserver solve_observer_;  ///< observe_solves(): not part of the controller's state
   // The last solve over the full horizon N and the last over a shorter one; last_ is the
   // latest of the two, warm_from_ the one the last build's warm start came from.
   static constexpr std::size_t kFullHorizon = 0, kShorterHorizon = 1;
