@@ -28,6 +28,7 @@ Status LevelSolver::solve_level(Index begin, Index end, std::span<const RowState
   optimum_x_norm = 0.0;
   stalled_optima = 0;
   moved = 0.0;
+  objective_dropped = hard_dropped = false;
   // A level that every row satisfies at x (within the feasibility tolerance, equalities
   // included) is solved where it stands: its optimum is zero. Its equality rows still become
   // hard for the levels below (freeze_level); rows the warm-start guess marks active join the
@@ -193,24 +194,32 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       }
       // Each optimum on an active set is, in exact arithmetic, below the previous one when x
       // moved to reach it (a row left with a multiplier of the wrong sign, and the step went
-      // down from there). An optimum that x reached by moving away (a path of length above
-      // kStallFraction^(1/2) (1 + ‖x‖)) and back to where the previous one was (‖x‖ the same to
-      // kStallFraction relative, ‖v‖² not below it by that fraction) is a cycle. A warm start
-      // that meets more than degenerate_steps_before_bland of them in a row is given up at
-      // once, and the driver restarts cold as at the warm budget (at most once: the cold
-      // attempt has no guess and never gives up so). Optima reached without moving (the
-      // exchanges of rows at one degenerate vertex) are left to Bland's rule (note_step).
-      // Measured (doc/benchmarks.md §1.6): a deferrable stop's level 1 went between the same two
-      // points (a step of length 0.50, a drop, a full step back) until its budget, ~800
-      // iterations, where a cold start takes ~150.
+      // down from there). An optimum that x reached by moving (a path of length above
+      // kStallFraction^(1/2) (1 + ‖x‖)) without going down (‖v‖² not below the previous one by
+      // kStallFraction relative) is a stall when x came back to where the previous one was (‖x‖
+      // the same to kStallFraction relative: a cycle), or when only rows of W left since (no
+      // hard row: a W row whose multiplier is of the wrong sign at the level of rounding leaves,
+      // the step crosses it again, and x slides along a direction the level does not see). A
+      // warm start that meets more than degenerate_steps_before_bland of them in a row is given
+      // up at once, and the driver restarts cold as at the warm budget (at most once: the cold
+      // attempt has no guess and never gives up so). Optima reached without moving, or after
+      // hard rows left (the exchanges of rows at one degenerate vertex, whose steps between
+      // exchanges are short but not zero), are left to Bland's rule and the vertex test
+      // (note_step). Measured (doc/benchmarks.md §1.6): a deferrable stop's level 1 went between
+      // the same two points (a step of length 0.50, a drop, a full step back) until its budget,
+      // ~800 iterations, where a cold start takes ~150; a Hierarchy 3 collision level
+      // (tests/data/tail/hierarchy3-slide.dat) dropped and crossed again one W row 3e-12 inside
+      // its bound, x sliding by 9e-4 a round, until its budget (1 000 iterations, then 161 cold).
       const double x_norm = ws.x.head(ws.n).norm();
-      const bool back = moved > std::sqrt(kStallFraction) * (1.0 + x_norm) &&
-                        std::abs(x_norm - optimum_x_norm) <= kStallFraction * (1.0 + x_norm) &&
+      const bool flat = moved > std::sqrt(kStallFraction) * (1.0 + x_norm) &&
                         level_sq >= optimum_sq * (1.0 - kStallFraction);
+      const bool came_back = std::abs(x_norm - optimum_x_norm) <= kStallFraction * (1.0 + x_norm);
+      const bool back = flat && (came_back || (objective_dropped && !hard_dropped));
       stalled_optima = back ? stalled_optima + 1 : 0;
       if (warm_started && stalled_optima > ws.settings->degenerate_steps_before_bland) return Status::kIterationLimit;
       optimum_sq = level_sq;
       optimum_x_norm = x_norm;
+      objective_dropped = hard_dropped = false;
       moved = 0.0;
     }
     const double dual_tol = ws.settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
@@ -240,6 +249,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       }
     }
     if (objective_drops > 0) {
+      objective_dropped = true;
       exact_landed = false;
       ++ws.info.iterations;
       note_step(0.0);
@@ -297,6 +307,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       drop = -1;
       strict = false;
     }
+    if (drop >= 0) hard_dropped = true;  // a hard row leaves, by itself or in the vertex test
     if (drop >= 0 && bland && !vertex_stuck && !least_norm) {
       // More than degenerate_steps_before_bland steps of zero length in a row (rows leaving by
       // their multipliers and other rows through the same point blocking at once): a

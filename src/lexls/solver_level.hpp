@@ -86,6 +86,8 @@ class LevelSolver {
   double optimum_x_norm = 0.0;     // ‖x‖ there
   Index stalled_optima = 0;        // consecutive optima on an active set that came back to the one before
   double moved = 0.0;              // the length of x's path since the last optimum on an active set
+  bool objective_dropped = false;  // rows of W left since the last optimum on an active set (see iterate)
+  bool hard_dropped = false;       // hard rows left (or the vertex test ran) since then
 };
 
 }  // namespace crowdwalk::lexls::detail

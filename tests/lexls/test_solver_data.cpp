@@ -255,25 +255,35 @@ void expect_warm_as_cold(const Hierarchy& h, const Result& warm, const Result& c
 // guess, level 1 used to go round between points (a line-search step, a drop, a full step back)
 // until the warm start's budget, then restart cold: its steps left a direction that level 1 does
 // not see at zero in the middle of R and went up (doc/solver.md, "Dead directions"). With the
-// exact step there, the warm start converges, in fewer iterations than the cold solve, to the
-// cold solve's optimum.
+// exact step there, the warm start converges without a restart to the cold solve's optimum, and
+// the level-by-level method does less work warm than cold. That is compared with the dual path
+// off (Settings::dual_path): with it, both totals hold the abandoned dual attempt (this
+// hierarchy's level 1 conflicts), whose iterations are the dual path's, not what this tests.
 TEST(LexlsSolverData, ADeferrableStopCycleConvergesWarm) {
   const LexlsProblem problem = tail_problem("deferrable-stop-cycle.dat");
   const Hierarchy& h = problem.hierarchy;
-  Solver solver;
-  const Result cold = solver.solve(h);
-  ASSERT_TRUE(cold.is_success());
-  EXPECT_TRUE(cold.info.levels_conflict);
-  expect_lexicographically_optimal(h, cold.x);
-  for (const bool hint : {false, true}) {  // the controller passes expect_conflict there
-    SCOPED_TRACE(hint ? "expect_conflict" : "no hint");
-    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set, hint});
-    EXPECT_TRUE(warm.is_success()) << to_string(warm.info.status);
-    expect_warm_as_cold(h, warm, cold);
-    EXPECT_FALSE(warm.info.warm_restarted);
-    EXPECT_LT(warm.info.iterations, cold.info.iterations);
-    std::printf("[tail, deferrable stop] warm start%s: %ld iterations (cold %ld)\n", hint ? " with expect_conflict" : "",
-                static_cast<long>(warm.info.iterations), static_cast<long>(cold.info.iterations));
+  Settings level_by_level;
+  level_by_level.dual_path = false;
+  for (const bool dual : {true, false}) {
+    SCOPED_TRACE(dual ? "dual path on (the default)" : "dual path off");
+    Solver solver(dual ? Settings{} : level_by_level);
+    const Result cold = solver.solve(h);
+    ASSERT_TRUE(cold.is_success());
+    EXPECT_TRUE(cold.info.levels_conflict);
+    expect_lexicographically_optimal(h, cold.x);
+    for (const bool hint : {false, true}) {  // the controller passes expect_conflict there
+      SCOPED_TRACE(hint ? "expect_conflict" : "no hint");
+      const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set, hint});
+      EXPECT_TRUE(warm.is_success()) << to_string(warm.info.status);
+      expect_warm_as_cold(h, warm, cold);
+      EXPECT_FALSE(warm.info.warm_restarted);
+      if (!dual) {
+        EXPECT_LT(warm.info.iterations, cold.info.iterations);
+      }
+      std::printf("[tail, deferrable stop] dual path %s, warm start%s: %ld iterations (cold %ld)\n", dual ? "on" : "off",
+                  hint ? " with expect_conflict" : "", static_cast<long>(warm.info.iterations),
+                  static_cast<long>(cold.info.iterations));
+    }
   }
 }
 
@@ -337,6 +347,42 @@ TEST(LexlsSolverData, ADegenerateVertexIsTestedWhole) {
     std::printf("[tail, Hierarchy 2 vertex] warm%s: %ld iterations (cold %ld)\n", hint ? " with expect_conflict" : "",
                 static_cast<long>(warm.info.iterations), static_cast<long>(cold.info.iterations));
   }
+}
+
+// Hierarchy 3's dearest cycle of paper-tables (tests/data/tail/README.md): warm-started from the
+// controller's guess, a collision level reached its optimum, then dropped one W row whose
+// multiplier was of the wrong sign at the level of rounding (3e-12, 4x the dual tolerance), the
+// next step crossed it again, and x slid by 9e-4 a round along a direction the level does not
+// see, its ‖v‖² unchanged, until the warm budget; then the cold restart (1 163 iterations in all,
+// 161 cold). Such optima, reached by moving without going down after only W rows left, are a
+// stall (doc/solver.md, "A warm start that cycles or slides"): the warm start gives up after
+// degenerate_steps_before_bland + 1 of them and restarts cold, within one warm budget
+// 2 (m + n) + 10 for the two attempts together. Cold and warm, with and without the
+// controller's hint: converged, certified, the cold solve's levels.
+TEST(LexlsSolverData, AWarmStartThatSlidesRestartsCold) {
+  const LexlsProblem problem = tail_problem("hierarchy3-slide.dat");
+  const Hierarchy& h = problem.hierarchy;
+  const Index m = h.num_rows(), n = h.num_variables();
+  Settings level_by_level;
+  level_by_level.dual_path = false;  // the counts below without the dual path's abandoned attempt
+  Solver solver(level_by_level);
+  const Result cold = certified_cold_solve(solver, h);
+  EXPECT_TRUE(cold.info.levels_conflict);
+  for (const bool hint : {false, true}) {
+    SCOPED_TRACE(hint ? "expect_conflict" : "no hint");
+    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set, hint});
+    ASSERT_EQ(warm.info.status, Status::kSolved);
+    expect_warm_as_cold(h, warm, cold);
+    EXPECT_TRUE(warm.info.warm_restarted);
+    EXPECT_LT(warm.info.iterations, 2 * (m + n) + 10);
+    std::printf("[tail, Hierarchy 3 slide] warm%s: %ld iterations (cold %ld)\n", hint ? " with expect_conflict" : "",
+                static_cast<long>(warm.info.iterations), static_cast<long>(cold.info.iterations));
+  }
+  Solver controller;  // as the controller solves it: the default settings, expect_conflict
+  const Result& answer = controller.solve(h, WarmStart{*problem.solution_guess, problem.working_set, true});
+  ASSERT_EQ(answer.info.status, Status::kSolved);
+  expect_warm_as_cold(h, answer, cold);
+  EXPECT_LT(answer.info.iterations, 2 * (m + n) + 10);
 }
 
 // A Hierarchy 2 of paper-tables-dmax06 (tests/data/tail/README.md) whose level F ends at
