@@ -163,16 +163,25 @@ bool DualPath::dual_factor(Index begin) {
   dual_c.head(ws.n).noalias() = ws.h->A.middleRows(begin, rows).transpose() * ws.lo.segment(begin, rows);
   if (!kept_regularized) {
     dual_gram(begin, lead);
-    ++ws.info.refactorizations;
-    // The lower triangle of G, for a second try when G is not clearly positive definite.
-    if (lead == 0) {
-      for (Index j = 0; j < ws.n; ++j) chol_g.col(j).segment(j, ws.n - j) = l.col(j).segment(j, ws.n - j);
-    }
     chol_reg = 0.0;
-    bool factored = cholesky_lower(l, ws.n, lead, ws.d);
-    if (factored) {
-      const auto diag = l.diagonal().cwiseAbs();
-      factored = diag.minCoeff() > kNormalConditioning * diag.maxCoeff();
+    // A zero diagonal entry of G (a variable the last level does not touch: LexLS's 88-variable
+    // file has 14 of them) fails the factorization at its column for certain (the pivot there is
+    // 0 − Σ L_jp² ≤ 0), so the regularized factor below is computed at once, from G as it is:
+    // the same factor the failed attempt would have led to, without the attempt.
+    bool doomed = false;
+    for (Index j = lead; j < ws.n && !doomed; ++j) doomed = !(l(j, j) > 0.0);
+    bool factored = false;
+    if (!doomed) {
+      ++ws.info.refactorizations;
+      // The lower triangle of G, for a second try when G is not clearly positive definite.
+      if (lead == 0) {
+        for (Index j = 0; j < ws.n; ++j) chol_g.col(j).segment(j, ws.n - j) = l.col(j).segment(j, ws.n - j);
+      }
+      factored = cholesky_lower(l, ws.n, lead, ws.d);
+      if (factored) {
+        const auto diag = l.diagonal().cwiseAbs();
+        factored = diag.minCoeff() > kNormalConditioning * diag.maxCoeff();
+      }
     }
     if (!factored) {
       // G is singular or too ill-conditioned for the normal equations (a last level that does
@@ -184,7 +193,7 @@ bool DualPath::dual_factor(Index begin) {
         lead = 0;
         ws.info.dual_factor_kept = 0;
         dual_gram(begin, 0);
-      } else {
+      } else if (!doomed) {  // the failed attempt overwrote G: back from its copy
         for (Index j = 0; j < ws.n; ++j) l.col(j).segment(j, ws.n - j) = chol_g.col(j).segment(j, ws.n - j);
       }
       chol_reg = kDualRegularization * l.diagonal().maxCoeff();
@@ -298,21 +307,31 @@ bool DualPath::dual_solve(std::span<const RowState> guess) {
   // minimum on their set at once (dual_point): the point that full steps one row at a time
   // reach, for one solve instead of one per row. A row dependent on the equalities before it is
   // implied by them where it holds (kImplicitEquality), else they are inconsistent.
-  bool equalities = false;
+  // The point is only computed here when an implied row is to be checked at it; else it is
+  // pending, and the seeding, whose joins do not depend on x, computes the point of the larger
+  // set instead (dual_point depends on the active set alone, not on the x before it).
+  bool equalities = false, implied = false;
   for (Index i = 0; i < top_end; ++i) {
     if (ws.lo[i] != ws.up[i]) continue;
     equalities = true;
     const bool joined = dual_join(i, 1.0);
+    implied = implied || !joined;
     ws.status[static_cast<std::size_t>(i)] = joined ? Row::kHardEquality : Row::kImplicitEquality;
   }
-  if (equalities) {
+  bool point_pending = equalities;
+  if (implied) {
     dual_point();
+    point_pending = false;
     for (Index i = 0; i < top_end; ++i) {
       if (ws.status[static_cast<std::size_t>(i)] != Row::kImplicitEquality) continue;
       if (!(std::abs(ws.row_dot(i, ws.x) - ws.lo[i]) <= ws.feas_tol(i))) return false;
     }
   }
-  if (!guess.empty() && !dual_seed(top_end, guess)) return false;
+  if (!guess.empty()) {
+    if (!dual_seed(top_end, guess, point_pending)) return false;
+  } else if (point_pending) {
+    dual_point();
+  }
   // The iterations: a violated row joins (dual_add) until none is left. Partial pricing: a pass
   // over every row (a fresh A x) lists the rows violated there, and the next rows to join are
   // taken from that list, the most violated of them by distance (violation / ‖a_i‖) at the
@@ -476,8 +495,10 @@ bool DualPath::dual_join(Index i, double sign) {
 // the most negative first, x and the multipliers recomputed each time, until all are of the
 // right sign. That is a valid start for the dual method (x the minimum on an active set whose
 // multipliers are all ≥ 0); the iterations go on from there, adding what the guess missed.
-// A right guess costs its rows' updates and one check of the rows.
-bool DualPath::dual_seed(Index top_end, std::span<const RowState> guess) {
+// A right guess costs its rows' updates and one check of the rows. With point_pending, x is
+// not yet the minimum on the rows active before the seeding (the equalities' point, deferred by
+// dual_solve), and is made so when the guess adds no row.
+bool DualPath::dual_seed(Index top_end, std::span<const RowState> guess, bool point_pending) {
   const Index k0 = ws.k;
   for (Index i = 0; i < top_end && ws.r() > 0; ++i) {
     if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
@@ -489,7 +510,10 @@ bool DualPath::dual_seed(Index top_end, std::span<const RowState> guess) {
       ws.status[static_cast<std::size_t>(i)] = upper ? Row::kHardUpper : Row::kHardLower;
     }
   }
-  if (ws.k == k0) return true;
+  if (ws.k == k0) {
+    if (point_pending) dual_point();
+    return true;
+  }
   for (;;) {
     dual_point();
     double scale = 0.0;

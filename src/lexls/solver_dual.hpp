@@ -59,7 +59,7 @@ class DualPath {
   [[nodiscard]] bool dual_dependent(const Split& split) const;
   bool dual_append(Index i, const Split& split);
   bool dual_join(Index i, double sign);
-  bool dual_seed(Index top_end, std::span<const RowState> guess);
+  bool dual_seed(Index top_end, std::span<const RowState> guess, bool point_pending);
   void dual_point();
   bool dual_add(Index p, double sign, double bound);
   [[nodiscard]] double dual_sign(Index c) const;
