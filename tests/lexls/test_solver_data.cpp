@@ -251,6 +251,24 @@ void expect_warm_as_cold(const Hierarchy& h, const Result& warm, const Result& c
   EXPECT_EQ(same.first_difference, -1) << same.describe();
 }
 
+// The problem's warm start, with and without the controller's expect_conflict: solved, the cold
+// solve's levels, restarted cold or not as `restarted` says, within one warm budget
+// 2 (m + n) + 10 (the limit is 20 (m + n) + 10).
+void expect_warm_within_budget(Solver& solver, const LexlsProblem& problem, const Result& cold, bool restarted,
+                               const char* label) {
+  const Hierarchy& h = problem.hierarchy;
+  for (const bool hint : {false, true}) {  // the controller passes expect_conflict there
+    SCOPED_TRACE(hint ? "expect_conflict" : "no hint");
+    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set, hint});
+    ASSERT_EQ(warm.info.status, Status::kSolved);
+    expect_warm_as_cold(h, warm, cold);
+    EXPECT_EQ(warm.info.warm_restarted, restarted);
+    EXPECT_LT(warm.info.iterations, 2 * (h.num_rows() + h.num_variables()) + 10);
+    std::printf("[tail, %s] warm%s: %ld iterations (cold %ld)\n", label, hint ? " with expect_conflict" : "",
+                static_cast<long>(warm.info.iterations), static_cast<long>(cold.info.iterations));
+  }
+}
+
 // A deferrable stop's dear cycle (tests/data/tail/README.md): warm-started from the controller's
 // guess, level 1 used to go round between points (a line-search step, a drop, a full step back)
 // until the warm start's budget, then restart cold: its steps left a direction that level 1 does
@@ -332,21 +350,11 @@ TEST(LexlsSolverData, ADeferrableStopCandidateConvergesColdAndWarm) {
 TEST(LexlsSolverData, ADegenerateVertexIsTestedWhole) {
   const LexlsProblem problem = tail_problem("hierarchy2-vertex.dat");
   const Hierarchy& h = problem.hierarchy;
-  const Index m = h.num_rows(), n = h.num_variables();
   Solver solver;
   const Result cold = certified_cold_solve(solver, h);
   EXPECT_TRUE(cold.info.cycling_detected);  // Bland's rule came on: the vertex test ran
   EXPECT_LT(cold.info.iterations, 200);
-  for (const bool hint : {false, true}) {  // the controller passes expect_conflict there
-    SCOPED_TRACE(hint ? "expect_conflict" : "no hint");
-    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set, hint});
-    ASSERT_EQ(warm.info.status, Status::kSolved);
-    expect_warm_as_cold(h, warm, cold);
-    EXPECT_FALSE(warm.info.warm_restarted);
-    EXPECT_LT(warm.info.iterations, 2 * (m + n) + 10);
-    std::printf("[tail, Hierarchy 2 vertex] warm%s: %ld iterations (cold %ld)\n", hint ? " with expect_conflict" : "",
-                static_cast<long>(warm.info.iterations), static_cast<long>(cold.info.iterations));
-  }
+  expect_warm_within_budget(solver, problem, cold, /*restarted=*/false, "Hierarchy 2 vertex");
 }
 
 // Hierarchy 3's dearest cycle of paper-tables (tests/data/tail/README.md): warm-started from the
@@ -368,16 +376,7 @@ TEST(LexlsSolverData, AWarmStartThatSlidesRestartsCold) {
   Solver solver(level_by_level);
   const Result cold = certified_cold_solve(solver, h);
   EXPECT_TRUE(cold.info.levels_conflict);
-  for (const bool hint : {false, true}) {
-    SCOPED_TRACE(hint ? "expect_conflict" : "no hint");
-    const Result& warm = solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set, hint});
-    ASSERT_EQ(warm.info.status, Status::kSolved);
-    expect_warm_as_cold(h, warm, cold);
-    EXPECT_TRUE(warm.info.warm_restarted);
-    EXPECT_LT(warm.info.iterations, 2 * (m + n) + 10);
-    std::printf("[tail, Hierarchy 3 slide] warm%s: %ld iterations (cold %ld)\n", hint ? " with expect_conflict" : "",
-                static_cast<long>(warm.info.iterations), static_cast<long>(cold.info.iterations));
-  }
+  expect_warm_within_budget(solver, problem, cold, /*restarted=*/true, "Hierarchy 3 slide");
   Solver controller;  // as the controller solves it: the default settings, expect_conflict
   const Result& answer = controller.solve(h, WarmStart{*problem.solution_guess, problem.working_set, true});
   ASSERT_EQ(answer.info.status, Status::kSolved);
