@@ -70,7 +70,7 @@ void PlanningStrategy::reset() {
 
 void PlanningStrategy::begin_cycle() { decision_.clear(); }
 
-void PlanningStrategy::restart_planner() { planner_.reset(); }
+void PlanningStrategy::restart_planner() { planner_.restart(); }
 
 const walking::Plan& PlanningStrategy::solve(const walking::RobotState& state, const CycleInput& input,
                                              Index num_samples, bool with_reference, bool verdict_only) {

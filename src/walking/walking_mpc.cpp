@@ -283,10 +283,18 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
       plan_.info.iterations += first.iterations;
       plan_.info.solve_time_us += first.solve_time_us;
     }
+  } else if (cold_expects_conflict_) {
+    // After restart() from an answer whose levels above the last conflicted: x = 0 and no
+    // working set, as cold, but level by level first (the same answer as run_solver(nullptr)).
+    warm_x_.head(problem_.num_variables()).setZero();
+    const lexls::WarmStart cold{warm_x_.head(problem_.num_variables()), {}, true, false};
+    run_solver(&cold);
+    extract_plan();
   } else {
     run_solver(nullptr);
     extract_plan();
   }
+  cold_expects_conflict_ = false;
   remember();
   solved_ = true;
   return plan_;
@@ -384,9 +392,17 @@ void WalkingMpc::remember() {
   std::sort(memory.rows.begin(), memory.rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
+void WalkingMpc::restart() {
+  const bool conflicted = memory_[last_].valid && memory_[last_].levels_conflict;
+  reset();
+  cold_expects_conflict_ = conflicted;
+}
+
 void WalkingMpc::reset() {
+  cold_expects_conflict_ = false;
   for (Memory& memory : memory_) {
     memory.valid = false;
+    memory.levels_conflict = false;
     memory.footsteps.clear();
     memory.rows.clear();
   }

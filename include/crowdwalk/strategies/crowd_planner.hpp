@@ -38,6 +38,9 @@ class CrowdPlanner {
 
   /// Forgets the warm start (the next solve is cold).
   void reset() { mpc_.reset(); }
+  /// The same, but the next (cold) solve skips the dual path when the last answer's levels above
+  /// the last conflicted (walking::WalkingMpc::restart).
+  void restart() { mpc_.restart(); }
 
   /// N, the nominal horizon.
   [[nodiscard]] Index num_samples() const { return mpc_.num_samples(); }

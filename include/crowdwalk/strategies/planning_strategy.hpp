@@ -47,7 +47,8 @@ class PlanningStrategy : public Strategy {
 
   /// Clears the decision of the last cycle (keeps storage).
   void begin_cycle();
-  /// Forgets the controller's warm start (after a change of gait, e.g. from a standing state).
+  /// Forgets the controller's warm start (after a change of gait, e.g. from a standing state); its next
+  /// solve skips the dual path when the last answer conflicted (walking::WalkingMpc::restart).
   void restart_planner();
   /// planner().plan(...) over N′ samples with the followed plan as reference when `with_reference`;
   /// adds the solve to the decision's counters; the first solve of a cycle sets its report. With

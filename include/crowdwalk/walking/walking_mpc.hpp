@@ -112,6 +112,13 @@ class WalkingMpc {
 
   /// Forgets the previous plan (the next solve is cold); the layout and blocks are kept.
   void reset();
+  /// reset(), but the next (cold) solve keeps one thing of the last answer: whether its levels
+  /// above the last conflicted (lexls::Info::levels_conflict). When they did, that solve is
+  /// lexls::WarmStart::expect_conflict from x = 0 without a working set: level by level first,
+  /// without the dual path's abandoned attempt, the cold solve's answer bit for bit (doc/solver.md,
+  /// "Skipping the dual path"). For a caller that restarts the gait after a stop whose plans
+  /// conflicted (strategies::PlanningStrategy::restart_planner).
+  void restart();
 
   /// Calls `observer` after every solve of the solver (each of a cycle's solves; an empty function
   /// removes it). It sees, and changes, nothing of the controller's state, so it is set through a
@@ -186,6 +193,7 @@ class WalkingMpc {
   Vector warm_x_;
   std::vector<lexls::RowState> warm_ws_;
   bool has_warm_ = false;
+  bool cold_expects_conflict_ = false;  ///< restart(): the next cold solve passes expect_conflict
   bool built_ = false;
   bool solved_ = false;
   double build_time_us_ = 0.0;
