@@ -143,6 +143,32 @@ bool levels_conflict(const detail::Workspace& ws, const Hierarchy& hierarchy, co
   return false;
 }
 
+// The first level's ‖v‖² is above kDualCheckFactor² × Σ (feasibility tolerance × ‖a_i‖)² over its
+// rows (`level_sq`; false when the hierarchy has one level). Its optimum is then, to far within
+// that factor, above what the dual path's final checks allow: they hold every row above the last
+// within its feasibility tolerance at one x, where the first level's ‖v‖² is at most that sum
+// (without the factor), and no x has a first level below its optimum. So the dual path would be
+// abandoned for certain. (Exact for the first level only: a lower level's optimum is taken with
+// the levels above at theirs, which the checks relax by their tolerances; levels_conflict's
+// factor covers those.) The stops' Hierarchy 1 has one level above the last.
+bool first_level_beyond_checks(const detail::Workspace& ws, const Hierarchy& hierarchy, double level_sq) {
+  if (ws.levels < 2) return false;
+  double tolerance_sq = 0.0;
+  for (Index i = hierarchy.level_begin(0); i < hierarchy.level_end(0); ++i) tolerance_sq += ws.feas_tol(i) * ws.feas_tol(i);
+  return level_sq > detail::kDualCheckFactor * detail::kDualCheckFactor * tolerance_sq;
+}
+
+// The first level's ‖v‖² at the current x (its rows' values recomputed from x).
+double first_level_sq_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy) {
+  double sum = 0.0;
+  for (Index i = hierarchy.level_begin(0); i < hierarchy.level_end(0); ++i) {
+    const double yi = ws.row_dot(i, ws.x);
+    const double v = yi - std::clamp(yi, hierarchy.lower[i], hierarchy.upper[i]);
+    sum += v * v;
+  }
+  return sum;
+}
+
 // Level j conflicts at the current x (its rows' values recomputed from x).
 bool level_conflicts_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy, Index j) {
   double sum = 0.0;
@@ -252,15 +278,16 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   // level to conflict (a stop's alarmed cycles, the horizons a deferrable stop's scan rejects,
   // after an answer with levels_conflict), the dual path would be tried and abandoned, at more
   // cost than the solve. The solve goes level by level first. If that answer's levels above
-  // the last conflict clearly (levels_conflict), the dual path could not have passed its final
-  // checks (they hold every row above the last within its feasibility tolerance at one x), so
-  // it would have been abandoned, and the answer is the one it falls back to, bit for bit: the
-  // level-by-level method from the same start, with the same budgets (an abandoned attempt
-  // only raises the limit by what it spent), its cold restart included. Else the solve starts
-  // again with the dual path, exactly as without the hint, the first attempt's iterations
-  // counted: the answer never depends on the hint, only the work does. The first attempt gives
-  // up as soon as the levels above the last are solved and none conflicts (before the last
-  // level, whose solve would be wasted).
+  // the last conflict clearly (levels_conflict), or its first level's optimum is beyond the
+  // final checks' tolerances (first_level_beyond_checks: unsatisfied although not clearly
+  // conflicting), the dual path could not have passed its final checks (they hold every row
+  // above the last within its feasibility tolerance at one x), so it would have been abandoned,
+  // and the answer is the one it falls back to, bit for bit: the level-by-level method from the
+  // same start, with the same budgets (an abandoned attempt only raises the limit by what it
+  // spent), its cold restart included. Else the solve starts again with the dual path, exactly
+  // as without the hint, the first attempt's iterations counted: the answer never depends on
+  // the hint, only the work does. The first attempt gives up as soon as the levels above the
+  // last are solved and neither test holds (before the last level, whose solve would be wasted).
   Status status = Status::kSolved;
   Index spent = 0;
   bool done = false;
@@ -268,7 +295,8 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     impl_->probe = true;
     status = attempt(hierarchy, x0, guess, /*with_dual=*/false);
     impl_->probe = false;
-    if (!impl_->gave_up && status == Status::kSolved && ws.info.levels_conflict) {
+    if (!impl_->gave_up && status == Status::kSolved &&
+        (ws.info.levels_conflict || first_level_beyond_checks(ws, hierarchy, result_.level_violation_sq[0]))) {
       ws.info.dual_skipped = true;
       done = true;
     } else {
@@ -327,7 +355,8 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
   }
   for (;;) {  // twice at most: warm, then cold when the warm start gave up
     for (; level < levels && status == Status::kSolved; ++level) {
-      if (impl_->probe && level + 1 == levels && !levels_above_last_conflict(ws, hierarchy)) {
+      if (impl_->probe && level + 1 == levels && !levels_above_last_conflict(ws, hierarchy) &&
+          !first_level_beyond_checks(ws, hierarchy, first_level_sq_at_x(ws, hierarchy))) {
         impl_->gave_up = true;  // the expected conflict is not there: the caller starts again, dual path first
         return status;
       }

@@ -103,6 +103,7 @@ inline constexpr double kRefineFactor = 1e4;             // see LevelSolver::ite
 inline constexpr double kNormalConditioning = 1e-4;      // see cholesky_r
 inline constexpr double kBulkDropFraction = 0.5;         // see LevelSolver::iterate (hard drops, warm)
 inline constexpr double kConflictFactor = 1e4;           // see levels_conflict in solver.cpp (the dual path skipped)
+inline constexpr double kDualCheckFactor = 10.0;         // see first_level_beyond_checks in solver.cpp
 inline constexpr Index kWarmBudgetPerRow = 2;            // see Solver::solve_impl (a warm start gives up)
 inline constexpr double kDualRegularization = 1e-10;      // see DualPath::dual_factor (G singular)
 inline constexpr Index kDualRefineSteps = 12;            // see DualPath::dual_refine (G regularized)

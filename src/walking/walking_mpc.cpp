@@ -380,7 +380,7 @@ void WalkingMpc::remember() {
   if (memory.jerk.rows() < plan_.num_samples) memory.jerk.setZero(plan_.num_samples, 2);
   memory.jerk.topRows(plan_.num_samples) = plan_.jerk;
   memory.footsteps = plan_.footsteps;
-  memory.levels_conflict = result.info.levels_conflict;
+  memory.levels_conflict = result.info.levels_conflict || result.info.dual_skipped || result.info.dual_abandoned;
   const Index m = hierarchy_.num_rows();
   memory.rows.resize(static_cast<std::size_t>(m));
   const bool have_ws = static_cast<Index>(result.working_set.size()) == m;
