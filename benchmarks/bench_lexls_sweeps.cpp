@@ -338,7 +338,6 @@ void retime(const CapturedCycle& c, Index repeat, Retimed& out) {
       total += std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
       total_cpu += thread_cpu_us() - c0;
       iterations += result.info.iterations;
-      if (r == 0) std::fprintf(stderr, "solve n %ld m %ld warm %d guess %zu hint %d stop %d: it %ld dual %d abandoned %d skipped %d restarted %d conflict %d stopped %ld\n", (long)s.hierarchy.num_variables(), (long)s.hierarchy.num_rows(), s.warm, s.guess.size(), s.expect_conflict, s.stop_at_conflict, (long)result.info.iterations, result.info.dual_path, result.info.dual_abandoned, result.info.dual_skipped, result.info.warm_restarted, result.info.levels_conflict, (long)result.info.stopped_at_level);
       out.as_controller = out.as_controller && result.info.iterations == s.iterations;
     }
     us.push_back(total);

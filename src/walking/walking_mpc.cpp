@@ -267,7 +267,7 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
                                         controller_.turning.yaw_reference == YawReference::kPlannedVelocity);
     const auto x = warm_x_.head(problem_.num_variables());
     const std::span<const lexls::RowState> guess(warm_ws_.data(), warm_ws_.size());
-    const lexls::WarmStart warm{x, guess, memory_[warm_from_].levels_conflict, stop};
+    const lexls::WarmStart warm{x, guess, memory_[warm_from_].expect_conflict, stop};
     run_solver(&warm);
     extract_plan();
     const Index stopped = plan_.info.stopped_at_level;
@@ -277,7 +277,7 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
       // The solver's conflict (its feasibility tolerances) and this controller's satisfaction
       // tolerance disagree: the plan may be used, so it must be the full solve's.
       const lexls::Info first = plan_.info;
-      const lexls::WarmStart full{x, guess, memory_[warm_from_].levels_conflict, false};
+      const lexls::WarmStart full{x, guess, memory_[warm_from_].expect_conflict, false};
       run_solver(&full);
       extract_plan();
       plan_.info.iterations += first.iterations;
@@ -380,7 +380,9 @@ void WalkingMpc::remember() {
   if (memory.jerk.rows() < plan_.num_samples) memory.jerk.setZero(plan_.num_samples, 2);
   memory.jerk.topRows(plan_.num_samples) = plan_.jerk;
   memory.footsteps = plan_.footsteps;
-  memory.levels_conflict = result.info.levels_conflict || result.info.dual_skipped || result.info.dual_abandoned;
+  // An answer that was not the dual path's (its levels above the last conflict, or the dual path
+  // was skipped or abandoned on them): the next warm start goes level by level first.
+  memory.expect_conflict = result.info.levels_conflict || result.info.dual_skipped || result.info.dual_abandoned;
   const Index m = hierarchy_.num_rows();
   memory.rows.resize(static_cast<std::size_t>(m));
   const bool have_ws = static_cast<Index>(result.working_set.size()) == m;
@@ -393,7 +395,7 @@ void WalkingMpc::remember() {
 }
 
 void WalkingMpc::restart() {
-  const bool conflicted = memory_[last_].valid && memory_[last_].levels_conflict;
+  const bool conflicted = memory_[last_].valid && memory_[last_].expect_conflict;
   reset();
   cold_expects_conflict_ = conflicted;
 }
@@ -402,7 +404,7 @@ void WalkingMpc::reset() {
   cold_expects_conflict_ = false;
   for (Memory& memory : memory_) {
     memory.valid = false;
-    memory.levels_conflict = false;
+    memory.expect_conflict = false;
     memory.footsteps.clear();
     memory.rows.clear();
   }

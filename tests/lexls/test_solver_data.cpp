@@ -384,6 +384,34 @@ TEST(LexlsSolverData, AWarmStartThatSlidesRestartsCold) {
   EXPECT_LT(answer.info.iterations, 2 * (m + n) + 10);
 }
 
+// The hint changes the work, never the answer, on every dear cycle of tests/data/tail (doc/solver.md,
+// "Skipping the dual path"): warm with and without expect_conflict, and cold against the
+// controller's restart after a stop (x = 0, no working set, expect_conflict) give bitwise the same
+// Result; where the first level is beyond the dual path's checks the hinted solve skips it.
+TEST(LexlsSolverData, TheConflictHintChangesTheWorkNotTheAnswer) {
+  for (const char* name : {"deferrable-stop-cycle.dat", "deferrable-stop-candidate.dat", "hierarchy2-vertex.dat",
+                           "hierarchy2-rounding.dat", "hierarchy3-slide.dat"}) {
+    SCOPED_TRACE(name);
+    const LexlsProblem problem = tail_problem(name);
+    const Hierarchy& h = problem.hierarchy;
+    Solver plain, hinted;
+    const Result warm = plain.solve(h, WarmStart{*problem.solution_guess, problem.working_set, false});
+    const Result warm_hinted = hinted.solve(h, WarmStart{*problem.solution_guess, problem.working_set, true});
+    EXPECT_TRUE(testing::bitwise_equal(warm, warm_hinted));
+    const Vector zero = Vector::Zero(h.num_variables());
+    const Result cold = plain.solve(h);
+    const Result cold_hinted = hinted.solve(h, WarmStart{zero, {}, true});
+    EXPECT_TRUE(testing::bitwise_equal(cold, cold_hinted));
+    if (cold.info.dual_abandoned) {
+      EXPECT_TRUE(cold_hinted.info.dual_skipped);
+      EXPECT_LT(cold_hinted.info.iterations, cold.info.iterations);
+    }
+    std::printf("[tail, hint] %s: warm %ld / %ld iterations, cold %ld / %ld (without / with expect_conflict)\n", name,
+                static_cast<long>(warm.info.iterations), static_cast<long>(warm_hinted.info.iterations),
+                static_cast<long>(cold.info.iterations), static_cast<long>(cold_hinted.info.iterations));
+  }
+}
+
 // A Hierarchy 2 of paper-tables-dmax06 (tests/data/tail/README.md) whose level F ends at
 // ‖v‖² = 5e-23 with a gradient of 7.5e-15, all rounding: its exchanges moved x by 2e-14 a step,
 // which reset the anti-cycling rules, until the iteration limit (8 133 iterations cold). Steps that

@@ -38,7 +38,7 @@ struct Info {
   bool dual_path = false;            ///< solved by the dual path: one QP for the last level under all the rows above (Settings::dual_path)
   bool dual_abandoned = false;       ///< the dual path was tried and given up (the rows above conflict, or a check failed); solved level by level
   bool warm_restarted = false;       ///< the warm start had not converged within 2 (m + n) iterations, or cycled, and the solve restarted cold (doc/solver.md, "Warm start")
-  bool dual_skipped = false;         ///< the dual path was not tried: WarmStart::expect_conflict, and the level-by-level answer has levels_conflict (so the dual path could not have passed its checks)
+  bool dual_skipped = false;         ///< the dual path was not tried: WarmStart::expect_conflict, and the level-by-level answer has levels_conflict or a first level whose ‖v‖² is above 10² × its rows' Σ (feasibility tolerance × ‖a_i‖)² (either way the dual path could not have passed its checks)
   bool levels_conflict = false;      ///< some level above the last is clearly unsatisfiable at the answer (‖v_j‖² above (1e4)² Σ (feasibility tolerance × ‖a_i‖)² over its rows): the rows above the last conflict, and the dual path cannot solve this hierarchy
   Index stopped_at_level = -1;       ///< WarmStart::stop_at_conflict: the level the solve stopped after (it conflicts; the levels below it are evaluated at x, not solved); -1: not stopped
   Index dual_factor_kept = 0;        ///< leading columns of the dual path's factor of G = A_Pᵀ A_P kept from the previous solve (its rows agreed bitwise there); 0: computed whole

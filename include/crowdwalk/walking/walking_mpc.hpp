@@ -112,8 +112,8 @@ class WalkingMpc {
 
   /// Forgets the previous plan (the next solve is cold); the layout and blocks are kept.
   void reset();
-  /// reset(), but the next (cold) solve keeps one thing of the last answer: whether its levels
-  /// above the last conflicted (lexls::Info::levels_conflict). When they did, that solve is
+  /// reset(), but the next (cold) solve keeps one thing of the last answer: whether it was not the
+  /// dual path's (lexls::Info::levels_conflict, dual_skipped or dual_abandoned). Then that solve is
   /// lexls::WarmStart::expect_conflict from x = 0 without a working set: level by level first,
   /// without the dual path's abandoned attempt, the cold solve's answer bit for bit (doc/solver.md,
   /// "Skipping the dual path"). For a caller that restarts the gait after a stop whose plans
@@ -162,7 +162,9 @@ class WalkingMpc {
     Eigen::Matrix<double, Eigen::Dynamic, 2> jerk;
     std::vector<PlannedFootstep> footsteps;
     std::vector<std::pair<RowKey, lexls::RowState>> rows;  ///< sorted by key
-    bool levels_conflict = false;  ///< the last answer's Info::levels_conflict (the next warm start expects it)
+    /// The last answer was not the dual path's (Info::levels_conflict, dual_skipped or
+    /// dual_abandoned): the next warm start passes lexls::WarmStart::expect_conflict.
+    bool expect_conflict = false;
   };
 
   /// ψ_ref of the cycle for turning feet (yaw_target; kPlannedVelocity reads the last plan,
