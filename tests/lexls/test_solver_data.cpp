@@ -183,6 +183,8 @@ TEST(LexlsSolverData, WalkingMpcNoWorseThanStoredSolution) {
   // above is satisfiable: the dual path solves it, with G regularized (doc/solver.md).
   EXPECT_TRUE(cold.info.dual_path);
   EXPECT_FALSE(cold.info.dual_abandoned);
+  // G has zero columns (x37..x50 are not in the last level): G + δ²I factored at once.
+  EXPECT_EQ(cold.info.refactorizations, 1);
   const Vector ours = recomputed_levels(h, cold);
   // Level by level in order: at the first level that differs by more than 1e-7·max(1, theirs),
   // ours must be the smaller.

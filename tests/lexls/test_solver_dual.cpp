@@ -194,6 +194,42 @@ TEST(LexlsSolverDual, ConflictingPrefixesAreAbandonedAndSolvedLevelByLevel) {
               tally.summary().c_str());
 }
 
+// A singular Gram matrix G of the last level: where a variable is untouched by it (a zero
+// diagonal entry of G), the unregularized factorization cannot succeed and G + δ²I is factored
+// at once (one factorization); where G is singular with a nonzero diagonal, the unregularized
+// attempt fails first (two). Either way the answer is the lexicographic optimum (the
+// enumeration oracle), cold and warm from its own working set.
+TEST(LexlsSolverDual, ASingularGramMatrixIsFactoredRegularized) {
+  const std::vector<Index> sizes{2, 3};
+  Hierarchy untouched(3, sizes), dependent(3, sizes);
+  for (Hierarchy* h : {&untouched, &dependent}) {
+    h->set_row(0, Vector{{1.0, 0.0, 1.0}}, 2.0, inf);  // x0 + x2 ≥ 2
+    h->set_row(1, Vector{{0.0, 0.0, 1.0}}, -inf, 5.0);  // x2 ≤ 5
+  }
+  // x2 untouched by the last level: G = [2 1 0; 1 2 0; 0 0 0].
+  untouched.set_row(2, Vector{{1.0, 0.0, 0.0}}, 1.0, 1.0);
+  untouched.set_row(3, Vector{{0.0, 1.0, 0.0}}, 2.0, 2.0);
+  untouched.set_row(4, Vector{{1.0, 1.0, 0.0}}, 3.5, 3.5);
+  // Every variable touched, G of rank 2: x0 and x1 only as their sum.
+  dependent.set_row(2, Vector{{1.0, 1.0, 0.0}}, 1.0, 1.0);
+  dependent.set_row(3, Vector{{2.0, 2.0, 0.0}}, 2.2, 2.2);
+  dependent.set_row(4, Vector{{0.0, 0.0, 1.0}}, 0.5, 0.5);
+  Solver solver, alone_solver(without_dual());
+  for (const auto& [h, factorizations] : {std::pair{&untouched, 1}, std::pair{&dependent, 2}}) {
+    const std::string name = h == &untouched ? "untouched variable" : "dependent columns";
+    solver.reset();
+    const Result cold = solver.solve(*h);
+    EXPECT_TRUE(cold.info.dual_path) << name;
+    EXPECT_EQ(cold.info.refactorizations, factorizations) << name;
+    EXPECT_EQ(check(*h, cold, alone_solver.solve(*h)), "") << name;
+    Solver fresh;
+    const Result& warm = fresh.solve(*h, WarmStart{cold.x, cold.working_set});
+    EXPECT_TRUE(warm.info.dual_path) << name;
+    EXPECT_EQ(warm.info.refactorizations, factorizations) << name;
+    EXPECT_EQ(check(*h, warm, alone_solver.solve(*h, WarmStart{cold.x, cold.working_set})), "") << name;
+  }
+}
+
 // Warm starts of the dual path (the guessed active rows seed its active set): from the cold
 // solution, from a random guess and from a guess marking every bounded row active, each
 // checked as above against the same warm start with the path off.
