@@ -629,8 +629,9 @@ double DualPath::dual_bound(Index c) const {
 // of no curvature, where the optimum is not unique, where the regularized minimum put them:
 // the least-norm choice). It is repeated, the multipliers taken from x each time
 // (T λ = Q̂₁ᵀ J₀ᵀ A_Pᵀ v, so that ρ is the free part of −J₀ᵀ A_Pᵀ v), until the step is
-// below kDualRefineConverged × max(1, ‖x‖), at most kDualRefineSteps times; a step that does
-// not at least halve abandons the path (a curvature too small to refine against δ).
+// below kDualRefineConverged × max(1, ‖x‖), or until the steps still to come, bounded by the
+// contraction rate of the last two, would add less than that, at most kDualRefineSteps times; a
+// step that does not at least halve abandons the path (a curvature too small to refine against δ).
 bool DualPath::dual_refine(Index top_end) {
   const Index count = ws.m - top_end;
   const auto a_last = ws.h->A.middleRows(top_end, count);
@@ -665,6 +666,16 @@ bool DualPath::dual_refine(Index top_end) {
       break;
     }
     if (size > 0.5 * previous) break;
+    // The steps contract at the rate ρ = size / previous (< 1/2 here): what the steps still to
+    // come would add is at most size · ρ / (1 − ρ), so the refinement ends when that is below the
+    // threshold (on the LexLS file, ρ ≈ 4e-4: three steps instead of four, x within 5e-13).
+    if (std::isfinite(previous)) {
+      const double rate = size / previous;
+      if (size * rate / (1.0 - rate) <= kDualRefineConverged * std::max(1.0, ws.x.head(ws.n).norm())) {
+        converged = true;
+        break;
+      }
+    }
     previous = size;
   }
   if (!converged) return false;
