@@ -11,7 +11,15 @@
 //                                               Benchmark: per-file times, then median / p95
 //                                               over the files, printed as a Markdown table,
 //                                               then issue 20's table against LexLS's figures
-// Extra flags for both: --random-problems=K (default 20), --seed=S (default 2016).
+//   bench_lexls --passes=N --workload=GROUP/FAMILY/MODE
+//                                               N untimed passes over one workload on one
+//                                               Solver, as the benchmark solves it; prints the
+//                                               solves, the iterations and a hash of every
+//                                               answer's bits (x, the level violations): the
+//                                               run to count instructions of under callgrind
+//                                               (doc/benchmarks.md §1.7), and a bitwise
+//                                               comparison of two builds
+// Extra flags for all: --random-problems=K (default 20), --seed=S (default 2016).
 // Shared data: $CROWDWALK_SHARED_DIR if set, else the folder configured by CMake.
 //
 // All data (files read, cold solutions, shifted warm starts) are built before any timing.
@@ -24,6 +32,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +74,8 @@ struct Options {
   std::string report_json;       // --report: also write the raw numbers here
   Index random_problems = 20;    // random conflicting hierarchies
   std::uint64_t seed = 2016;     // their seed (problem k uses derive_seed(seed, k))
+  int passes = 0;                // --passes: untimed passes over --workload (0: off)
+  std::string workload;          // --workload: GROUP/FAMILY/MODE, a name of all_workload_keys()
 };
 Options g_options;
 
@@ -866,6 +877,46 @@ int run_report() {
   return 0;
 }
 
+// --passes=N --workload=NAME: N passes over the workload's solves on one Solver (run_one, as
+// bm_workload solves them), untimed; the answers' bits hashed (FNV-1a over x and the level
+// violations, in solve order). Exit code 2 when the name is not a workload.
+int run_passes() {
+  for (const auto& key : all_workload_keys()) {
+    if (key.group + "/" + key.family + "/" + key.mode != g_options.workload) continue;
+    const Workload& w = workload(key);
+    if (!w.error.empty()) {
+      std::cerr << "bench_lexls: " << g_options.workload << ": " << w.error << "\n";
+      return 2;
+    }
+    Solver solver = sized_solver(w);
+    std::uint64_t hash = 1469598103934665603ULL, iterations = 0, failures = 0;
+    const auto mix = [&](const Vector& v) {
+      for (Index q = 0; q < v.size(); ++q) {
+        std::uint64_t bits = 0;
+        std::memcpy(&bits, &v[q], sizeof bits);
+        hash = (hash ^ bits) * 1099511628211ULL;
+      }
+    };
+    for (int pass = 0; pass < g_options.passes; ++pass) {
+      for (const Solve& s : w.solves) {
+        const Result& r = run_one(solver, s);
+        iterations += static_cast<std::uint64_t>(r.info.iterations);
+        failures += r.is_success() ? 0 : 1;
+        mix(r.x);
+        mix(r.level_violation_sq);
+      }
+    }
+    std::printf("%s: %d passes, %zu solves, %llu iterations, %llu failures, answers hash %016llx\n",
+                g_options.workload.c_str(), g_options.passes, w.solves.size() * static_cast<std::size_t>(g_options.passes),
+                static_cast<unsigned long long>(iterations), static_cast<unsigned long long>(failures),
+                static_cast<unsigned long long>(hash));
+    return 0;
+  }
+  std::cerr << "bench_lexls: --workload: expected one of the workload names (bench_lexls --benchmark_list_tests), got '"
+            << g_options.workload << "'\n";
+  return 2;
+}
+
 bool parse_own_flag(std::string_view arg) {
   auto value = [&](std::string_view flag) -> std::optional<std::string> {
     if (arg.substr(0, flag.size()) == flag && arg.size() > flag.size() && arg[flag.size()] == '=') {
@@ -893,6 +944,10 @@ bool parse_own_flag(std::string_view arg) {
     g_options.random_problems = static_cast<Index>(std::max(1LL, number("--random-problems", *v3)));
   } else if (auto v4 = value("--seed")) {
     g_options.seed = static_cast<std::uint64_t>(number("--seed", *v4));
+  } else if (auto v5 = value("--passes")) {
+    g_options.passes = static_cast<int>(std::max(1LL, number("--passes", *v5)));
+  } else if (auto v6 = value("--workload")) {
+    g_options.workload = *v6;
   } else {
     return false;
   }
@@ -908,6 +963,13 @@ int main(int argc, char** argv) {
     if (!parse_own_flag(argv[i])) rest.push_back(argv[i]);
   }
   if (g_options.report) return run_report();
+  if (g_options.passes > 0 || !g_options.workload.empty()) {
+    if (g_options.passes == 0 || g_options.workload.empty()) {
+      std::cerr << "bench_lexls: --passes=N and --workload=NAME go together\n";
+      return 2;
+    }
+    return run_passes();
+  }
   int rest_argc = static_cast<int>(rest.size());
   register_benchmarks();
   benchmark::Initialize(&rest_argc, rest.data());

@@ -59,6 +59,9 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   std::vector<Index> listed(static_cast<std::size_t>(cap_m));
   RowMatrix log_rows(cap_m, cap_n);
   Matrix log_q(cap_n, cap_n), log_t(cap_n, cap_n);
+  decltype(gram_cols) cols(cap_m, cap_n);
+  RowMatrix vals(cap_m, cap_n);
+  std::vector<Index> count(static_cast<std::size_t>(cap_m)), valid(static_cast<std::size_t>(cap_m));
   // The kept factors survive a change of capacity that still holds them (their values are
   // copied; the answer does not depend on where they are stored).
   const bool keep = chol_n > 0 && chol_n <= cap_n && chol_rows <= cap_m;
@@ -83,7 +86,12 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   join_rows.swap(log_rows);
   join_q.swap(log_q);
   join_t.swap(log_t);
+  gram_cols.swap(cols);
+  gram_vals.swap(vals);
+  gram_count.swap(count);
+  gram_valid.swap(valid);
   join_count = 0;  // the joins are not kept across a change of capacity
+  gram_rows = 0;   // nor the gathered nonzeros
   if (!keep) {
     chol_n = chol_rows = 0;
     chol_reg = 0.0;
@@ -236,42 +244,67 @@ bool DualPath::dual_factor(Index begin) {
 
 // G's rows [lead, n) into chol_l's lower triangle (the leading lead × lead block is left as it
 // is), entry by entry: G_ij += a_i a_j over the last level's rows with both nonzero, in row
-// order. Rows with no nonzero in columns [lead, n) add nothing there. A row's nonzeros go to
-// pivot (indices) and basic_z (values), scratch here.
+// order. Rows with no nonzero in columns [lead, n) add nothing there. A row's nonzeros are
+// gathered into gram_cols / gram_vals (row r of the level in row r), and kept: at the next
+// solve, if its first lead columns agree bitwise with these (dual_factor's test), its entries
+// before column lead are the same, and only columns [lead, n) are gathered again (a
+// controller's footstep columns: 2–6 of 38–42). The products and their order are the same
+// either way, so G is bitwise the one a fresh gather gives.
 void DualPath::dual_gram(Index begin, Index lead) {
   auto l = chol_l.topLeftCorner(ws.n, ws.n);
   for (Index j = 0; j < ws.n; ++j) {
     const Index from = std::max(j, lead);
     l.col(j).segment(from, ws.n - from).setZero();
   }
+  const Index kept_rows = lead > 0 ? gram_rows : 0;  // lead = 0: nothing agrees, gather whole
+  gram_rows = ws.m - begin;
+  // The nonzeros of a[from, to) appended at `count` to the row's entries: blocks of eight
+  // zeros skipped, the rest branch-free.
+  const auto gather = [&](const double* a, Index from, Index to, Index* cols, double* vals, Index count) {
+    for (Index c = from; c < to;) {
+      if (c + 8 <= to && zero8(a + c)) {
+        c += 8;
+        continue;
+      }
+      for (const Index stop = std::min(c + 8, to); c < stop; ++c) {
+        cols[count] = c;
+        vals[count] = a[c];
+        count += a[c] != 0.0 ? 1 : 0;
+      }
+    }
+    return count;
+  };
   for (Index i = begin; i < ws.m; ++i) {
+    const Index r = i - begin;
+    Index& valid = gram_valid[static_cast<std::size_t>(r)];
+    if (r >= kept_rows) valid = 0;
     const Index sv = ws.simple_var[static_cast<std::size_t>(i)];
     if (sv >= 0) {
+      valid = 0;
       if (sv >= lead) l(sv, sv) += ws.simple_coef[i] * ws.simple_coef[i];
       continue;
     }
     const double* a = ws.h->A.row(i).data();  // row-major: contiguous
-    if (next_nonzero(a, lead, ws.n) == ws.n) continue;  // nothing in the trailing columns
-    Index count = 0, first_trailing = -1;
-    for (Index c = 0; c < ws.n;) {  // gather of the nonzeros: blocks of eight zeros skipped
-      if (c + 8 <= ws.n && zero8(a + c)) {
-        if (c <= lead && lead < c + 8) first_trailing = count;
-        c += 8;
-        continue;
-      }
-      for (const Index stop = std::min(c + 8, ws.n); c < stop; ++c) {  // branch-free
-        if (c == lead) first_trailing = count;
-        ws.pivot[static_cast<std::size_t>(count)] = c;
-        ws.basic_z[count] = a[c];
-        count += a[c] != 0.0 ? 1 : 0;
-      }
+    if (next_nonzero(a, lead, ws.n) == ws.n) {  // nothing in the trailing columns
+      valid = std::min(valid, lead);           // its kept entries beyond lead may be stale
+      continue;
     }
-    for (Index p = 0; p < count; ++p) {  // column pivot[p], rows pivot[q] ≥ lead below it
-      const Index cp = ws.pivot[static_cast<std::size_t>(p)];
-      const double vp = ws.basic_z[p];
-      for (Index q = std::max(p, first_trailing); q < count; ++q) {
-        l(ws.pivot[static_cast<std::size_t>(q)], cp) += ws.basic_z[q] * vp;
-      }
+    Index* cols = gram_cols.row(r).data();
+    double* vals = gram_vals.row(r).data();
+    Index first_trailing = 0;
+    if (lead > 0 && valid >= lead) {  // the kept entries before column lead
+      const Index kept = gram_count[static_cast<std::size_t>(r)];
+      while (first_trailing < kept && cols[first_trailing] < lead) ++first_trailing;
+    } else {
+      first_trailing = gather(a, 0, lead, cols, vals, 0);
+    }
+    const Index count = gather(a, lead, ws.n, cols, vals, first_trailing);
+    gram_count[static_cast<std::size_t>(r)] = count;
+    valid = ws.n;
+    for (Index p = 0; p < count; ++p) {  // column cols[p], rows cols[q] ≥ lead below it
+      const Index cp = cols[p];
+      const double vp = vals[p];
+      for (Index q = std::max(p, first_trailing); q < count; ++q) l(cols[q], cp) += vals[q] * vp;
     }
   }
 }

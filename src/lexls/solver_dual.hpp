@@ -23,6 +23,7 @@ class DualPath {
   void forget() {
     chol_n = chol_rows = 0;
     chol_reg = 0.0;
+    gram_rows = 0;
     join_count = 0;
   }
   // The last level qualifies: all equality rows, at least n of them (the Gram matrix's rank).
@@ -80,6 +81,15 @@ class DualPath {
   double chol_reg = 0.0;           // δ² when L is the factor of G + δ²I (G singular), else 0
   RowMatrix chol_a;                // (m × n) the last level's rows they were computed from
   Index chol_n = 0, chol_rows = 0; // their size; chol_n = 0: nothing kept
+  // The nonzeros of the last level's rows as dual_gram gathered them (row r of the level: its
+  // first gram_count[r] entries, columns in order, and their values), kept with chol_a: while
+  // a row's first lead columns agree bitwise with chol_a's, its entries in columns below
+  // gram_valid[r] are this solve's too, and only its trailing columns are gathered again.
+  Eigen::Matrix<Index, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> gram_cols;  // (m × n)
+  RowMatrix gram_vals;             // (m × n)
+  std::vector<Index> gram_count;   // (m)
+  std::vector<Index> gram_valid;   // (m) the entries are those of the row's columns [0, gram_valid)
+  Index gram_rows = 0;             // rows whose entries are kept (0: none)
   // The seeding's joins (the equalities above P, then the guessed rows: dual_join), kept from
   // one solve to the next with what they were computed from, and reused while the next solve
   // attempts the same rows, bitwise the same, in the same order, on the same J₀:

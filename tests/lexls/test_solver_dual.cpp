@@ -405,9 +405,11 @@ Index agreeing_columns(const Hierarchy& before, const Hierarchy& after) {
 // A Solver keeps the dual path's factors L and J = L⁻ᵀ for the next solve and recomputes only
 // the trailing columns in which the last level changed (a receding horizon changes the
 // footstep columns, not the jerk ones). Each problem goes through the changes a controller
-// makes: trailing columns of the last level changed (and the rows above moved), a variable
-// added, the first column changed, a row removed. Every answer, cold and warm, must be bitwise
-// that of a fresh Solver, and the columns kept exactly those that agree.
+// makes: trailing columns of the last level changed (and the rows above moved), some rows'
+// trailing columns zeroed and then one filled again (the last level's gathered nonzeros are
+// kept too: such a row must be gathered again), a variable added, the first column changed, a
+// row removed. Every answer, cold and warm, must be bitwise that of a fresh Solver, and the
+// columns kept exactly those that agree.
 TEST(LexlsSolverDual, KeptFactorsChangeTheTimeNotTheAnswer) {
   Solver carried;  // not sized: it grows on the way, and keeps its factors when it does
   int solves = 0, kept_solves = 0, differ = 0;
@@ -436,6 +438,22 @@ TEST(LexlsSolverDual, KeptFactorsChangeTheTimeNotTheAnswer) {
           h.upper[i] += shift;
         }
       }
+      steps.push_back(h);
+    }
+    {  // some rows' trailing columns zeroed (those rows add nothing to G's trailing rows: the
+       // gathered nonzeros they keep are valid only before these columns), then a nonzero put
+       // back in the last column of those rows alone (fewer columns change, so more are kept:
+       // their kept nonzeros in between are stale and must not be used)
+      Hierarchy h = steps.back();
+      const Index t = std::min<Index>(n0 - 1, 2 + static_cast<Index>(rng.uniform() * 3.0));
+      std::vector<Index> zeroed;  // a quarter of the rows at most, so that G stays clearly definite
+      for (Index i = last_begin(h); i < h.num_rows(); ++i) {
+        if (rng.uniform() < 0.75 || 4 * static_cast<Index>(zeroed.size() + 1) > h.num_rows() - last_begin(h)) continue;
+        zeroed.push_back(i);
+        for (Index c = n0 - t; c < n0; ++c) h.A(i, c) = 0.0;
+      }
+      steps.push_back(h);
+      for (const Index i : zeroed) h.A(i, n0 - 1) = rng.normal();
       steps.push_back(h);
     }
     {  // a variable added: a new last column, zero above, random in the last level
