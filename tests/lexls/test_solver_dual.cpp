@@ -194,6 +194,42 @@ TEST(LexlsSolverDual, ConflictingPrefixesAreAbandonedAndSolvedLevelByLevel) {
               tally.summary().c_str());
 }
 
+// A singular Gram matrix G of the last level: where a variable is untouched by it (a zero
+// diagonal entry of G), the unregularized factorization cannot succeed and G + δ²I is factored
+// at once (one factorization); where G is singular with a nonzero diagonal, the unregularized
+// attempt fails first (two). Either way the answer is the lexicographic optimum (the
+// enumeration oracle), cold and warm from its own working set.
+TEST(LexlsSolverDual, ASingularGramMatrixIsFactoredRegularized) {
+  const std::vector<Index> sizes{2, 3};
+  Hierarchy untouched(3, sizes), dependent(3, sizes);
+  for (Hierarchy* h : {&untouched, &dependent}) {
+    h->set_row(0, Vector{{1.0, 0.0, 1.0}}, 2.0, inf);  // x0 + x2 ≥ 2
+    h->set_row(1, Vector{{0.0, 0.0, 1.0}}, -inf, 5.0);  // x2 ≤ 5
+  }
+  // x2 untouched by the last level: G = [2 1 0; 1 2 0; 0 0 0].
+  untouched.set_row(2, Vector{{1.0, 0.0, 0.0}}, 1.0, 1.0);
+  untouched.set_row(3, Vector{{0.0, 1.0, 0.0}}, 2.0, 2.0);
+  untouched.set_row(4, Vector{{1.0, 1.0, 0.0}}, 3.5, 3.5);
+  // Every variable touched, G of rank 2: x0 and x1 only as their sum.
+  dependent.set_row(2, Vector{{1.0, 1.0, 0.0}}, 1.0, 1.0);
+  dependent.set_row(3, Vector{{2.0, 2.0, 0.0}}, 2.2, 2.2);
+  dependent.set_row(4, Vector{{0.0, 0.0, 1.0}}, 0.5, 0.5);
+  Solver solver, alone_solver(without_dual());
+  for (const auto& [h, factorizations] : {std::pair{&untouched, 1}, std::pair{&dependent, 2}}) {
+    const std::string name = h == &untouched ? "untouched variable" : "dependent columns";
+    solver.reset();
+    const Result cold = solver.solve(*h);
+    EXPECT_TRUE(cold.info.dual_path) << name;
+    EXPECT_EQ(cold.info.refactorizations, factorizations) << name;
+    EXPECT_EQ(check(*h, cold, alone_solver.solve(*h)), "") << name;
+    Solver fresh;
+    const Result& warm = fresh.solve(*h, WarmStart{cold.x, cold.working_set});
+    EXPECT_TRUE(warm.info.dual_path) << name;
+    EXPECT_EQ(warm.info.refactorizations, factorizations) << name;
+    EXPECT_EQ(check(*h, warm, alone_solver.solve(*h, WarmStart{cold.x, cold.working_set})), "") << name;
+  }
+}
+
 // Warm starts of the dual path (the guessed active rows seed its active set): from the cold
 // solution, from a random guess and from a guess marking every bounded row active, each
 // checked as above against the same warm start with the path off.
@@ -405,9 +441,11 @@ Index agreeing_columns(const Hierarchy& before, const Hierarchy& after) {
 // A Solver keeps the dual path's factors L and J = L⁻ᵀ for the next solve and recomputes only
 // the trailing columns in which the last level changed (a receding horizon changes the
 // footstep columns, not the jerk ones). Each problem goes through the changes a controller
-// makes: trailing columns of the last level changed (and the rows above moved), a variable
-// added, the first column changed, a row removed. Every answer, cold and warm, must be bitwise
-// that of a fresh Solver, and the columns kept exactly those that agree.
+// makes: trailing columns of the last level changed (and the rows above moved), some rows'
+// trailing columns zeroed and then one filled again (the last level's gathered nonzeros are
+// kept too: such a row must be gathered again), a variable added, the first column changed, a
+// row removed. Every answer, cold and warm, must be bitwise that of a fresh Solver, and the
+// columns kept exactly those that agree.
 TEST(LexlsSolverDual, KeptFactorsChangeTheTimeNotTheAnswer) {
   Solver carried;  // not sized: it grows on the way, and keeps its factors when it does
   int solves = 0, kept_solves = 0, differ = 0;
@@ -436,6 +474,22 @@ TEST(LexlsSolverDual, KeptFactorsChangeTheTimeNotTheAnswer) {
           h.upper[i] += shift;
         }
       }
+      steps.push_back(h);
+    }
+    {  // some rows' trailing columns zeroed (those rows add nothing to G's trailing rows: the
+       // gathered nonzeros they keep are valid only before these columns), then a nonzero put
+       // back in the last column of those rows alone (fewer columns change, so more are kept:
+       // their kept nonzeros in between are stale and must not be used)
+      Hierarchy h = steps.back();
+      const Index t = std::min<Index>(n0 - 1, 2 + static_cast<Index>(rng.uniform() * 3.0));
+      std::vector<Index> zeroed;  // a quarter of the rows at most, so that G stays clearly definite
+      for (Index i = last_begin(h); i < h.num_rows(); ++i) {
+        if (rng.uniform() < 0.75 || 4 * static_cast<Index>(zeroed.size() + 1) > h.num_rows() - last_begin(h)) continue;
+        zeroed.push_back(i);
+        for (Index c = n0 - t; c < n0; ++c) h.A(i, c) = 0.0;
+      }
+      steps.push_back(h);
+      for (const Index i : zeroed) h.A(i, n0 - 1) = rng.normal();
       steps.push_back(h);
     }
     {  // a variable added: a new last column, zero above, random in the last level
