@@ -267,7 +267,7 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
                                         controller_.turning.yaw_reference == YawReference::kPlannedVelocity);
     const auto x = warm_x_.head(problem_.num_variables());
     const std::span<const lexls::RowState> guess(warm_ws_.data(), warm_ws_.size());
-    const lexls::WarmStart warm{x, guess, memory_[warm_from_].levels_conflict, stop};
+    const lexls::WarmStart warm{x, guess, memory_[warm_from_].expect_conflict, stop};
     run_solver(&warm);
     extract_plan();
     const Index stopped = plan_.info.stopped_at_level;
@@ -277,16 +277,24 @@ const Plan& WalkingMpc::solve(bool verdict_only) {
       // The solver's conflict (its feasibility tolerances) and this controller's satisfaction
       // tolerance disagree: the plan may be used, so it must be the full solve's.
       const lexls::Info first = plan_.info;
-      const lexls::WarmStart full{x, guess, memory_[warm_from_].levels_conflict, false};
+      const lexls::WarmStart full{x, guess, memory_[warm_from_].expect_conflict, false};
       run_solver(&full);
       extract_plan();
       plan_.info.iterations += first.iterations;
       plan_.info.solve_time_us += first.solve_time_us;
     }
+  } else if (cold_expects_conflict_) {
+    // After restart() from an answer whose levels above the last conflicted: x = 0 and no
+    // working set, as cold, but level by level first (the same answer as run_solver(nullptr)).
+    warm_x_.head(problem_.num_variables()).setZero();
+    const lexls::WarmStart cold{warm_x_.head(problem_.num_variables()), {}, true, false};
+    run_solver(&cold);
+    extract_plan();
   } else {
     run_solver(nullptr);
     extract_plan();
   }
+  cold_expects_conflict_ = false;
   remember();
   solved_ = true;
   return plan_;
@@ -372,7 +380,9 @@ void WalkingMpc::remember() {
   if (memory.jerk.rows() < plan_.num_samples) memory.jerk.setZero(plan_.num_samples, 2);
   memory.jerk.topRows(plan_.num_samples) = plan_.jerk;
   memory.footsteps = plan_.footsteps;
-  memory.levels_conflict = result.info.levels_conflict;
+  // An answer that was not the dual path's (its levels above the last conflict, or the dual path
+  // was skipped or abandoned on them): the next warm start goes level by level first.
+  memory.expect_conflict = result.info.levels_conflict || result.info.dual_skipped || result.info.dual_abandoned;
   const Index m = hierarchy_.num_rows();
   memory.rows.resize(static_cast<std::size_t>(m));
   const bool have_ws = static_cast<Index>(result.working_set.size()) == m;
@@ -384,9 +394,17 @@ void WalkingMpc::remember() {
   std::sort(memory.rows.begin(), memory.rows.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 }
 
+void WalkingMpc::restart() {
+  const bool conflicted = memory_[last_].valid && memory_[last_].expect_conflict;
+  reset();
+  cold_expects_conflict_ = conflicted;
+}
+
 void WalkingMpc::reset() {
+  cold_expects_conflict_ = false;
   for (Memory& memory : memory_) {
     memory.valid = false;
+    memory.expect_conflict = false;
     memory.footsteps.clear();
     memory.rows.clear();
   }
