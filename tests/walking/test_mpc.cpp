@@ -196,8 +196,12 @@ TEST(WalkingMpc, AVerdictOnlySolveStopsAtAnUnsatisfiableLevel) {
       }
       full_iterations += a.info.iterations;
       verdict_iterations += b.info.iterations;
-      if (wall_x > 0.0) EXPECT_LT(b.info.stopped_at_level, 0) << "cycle " << k;
-      if (wall_x < 0.0 && k > 0) EXPECT_EQ(b.info.stopped_at_level, 0) << "cycle " << k;
+      if (wall_x > 0.0) {
+        EXPECT_LT(b.info.stopped_at_level, 0) << "cycle " << k;
+      }
+      if (wall_x < 0.0 && k > 0) {
+        EXPECT_EQ(b.info.stopped_at_level, 0) << "cycle " << k;
+      }
       plant.advance(a.jerk.row(0).transpose(), a.next_footstep()->foot);
     }
     EXPECT_LE(verdict_iterations, full_iterations);
