@@ -227,12 +227,9 @@ bool DualPath::dual_factor(Index begin) {
     // J₀ = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
     //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
     // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
-    // kept: computed by the same operations from the same L₁₁. A regularized factor has no J₀:
-    // its maps are triangular solves with L (to_u, to_x, dual_project), which cost the flops of
-    // the products with J₀, and forming J₀ (n³/6 multiply-adds, 12 % of a new problem's warm
-    // solve on the LexLS file) would cost more than the joins' cheaper ũ save.
+    // kept: computed by the same operations from the same L₁₁.
     auto j = chol_j.topLeftCorner(ws.n, ws.n);
-    for (Index i = chol_reg > 0.0 ? ws.n : lead; i < ws.n; ++i) {
+    for (Index i = lead; i < ws.n; ++i) {
       auto col = j.col(i);
       col.setZero();
       col[i] = 1.0;
@@ -424,14 +421,7 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
   auto u = dual_u.head(ws.n);
   const Index sv = ws.simple_var[static_cast<std::size_t>(p)];
   u.setZero();
-  if (chol_reg > 0.0) {  // no J₀ (dual_factor): ũ = L⁻¹ n by forward substitution from n's first nonzero
-    const double* a = ws.h->A.row(p).data();  // row-major: contiguous
-    const Index c = sv >= 0 ? sv : next_nonzero(a, 0, ws.n);
-    if (c < ws.n) {
-      u.tail(ws.n - c) = sign * ws.h->A.row(p).segment(c, ws.n - c).transpose();
-      chol_l.block(c, c, ws.n - c, ws.n - c).triangularView<Eigen::Lower>().solveInPlace(u.tail(ws.n - c));
-    }
-  } else if (sv >= 0) {  // L⁻¹ e_sv = row sv of J₀ (zero before sv: J₀ is upper triangular)
+  if (sv >= 0) {  // L⁻¹ e_sv = row sv of J₀ (zero before sv: J₀ is upper triangular)
     u.tail(ws.n - sv) = (sign * ws.simple_coef[p]) * chol_jr.row(sv).segment(sv, ws.n - sv).transpose();
   } else {
     // ũ = J₀ᵀ n = Σ_c n_c · (row c of J₀), over the row's nonzeros c (skipped eight at a time

@@ -38,24 +38,12 @@ class DualPath {
 
   // Between the dual path's coordinates u = Lᵀx and x: ũ = L⁻¹ v = J₀ᵀ v maps a normal or a
   // gradient v to u-space, x = L⁻ᵀ u = J₀ u a point or direction back (J₀ = L⁻ᵀ, upper).
-  // With a regularized factor (chol_reg > 0) there is no J₀: the same maps by triangular solves
-  // with L (dual_factor).
   template <class In, class Out>
   void to_u(const In& v, Out&& out) const {
-    if (chol_reg > 0.0) {
-      out = v;
-      chol_l.topLeftCorner(ws.n, ws.n).triangularView<Eigen::Lower>().solveInPlace(out);
-      return;
-    }
     out.noalias() = chol_j.topLeftCorner(ws.n, ws.n).transpose().triangularView<Eigen::Lower>() * v;
   }
   template <class In, class Out>
   void to_x(const In& u, Out&& out) const {
-    if (chol_reg > 0.0) {
-      out = u;
-      chol_l.topLeftCorner(ws.n, ws.n).transpose().triangularView<Eigen::Upper>().solveInPlace(out);
-      return;
-    }
     out.noalias() = chol_j.topLeftCorner(ws.n, ws.n).triangularView<Eigen::Upper>() * u;
   }
 
