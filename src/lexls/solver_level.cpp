@@ -27,8 +27,10 @@ Status LevelSolver::solve_level(Index begin, Index end, std::span<const RowState
   optimum_sq = std::numeric_limits<double>::infinity();
   optimum_x_norm = 0.0;
   stalled_optima = 0;
+  slid_optima = 0;
   moved = 0.0;
   objective_dropped = hard_dropped = false;
+  dropped_rows.clear();
   // A level that every row satisfies at x (within the feasibility tolerance, equalities
   // included) is solved where it stands: its optimum is zero. Its equality rows still become
   // hard for the levels below (freeze_level); rows the warm-start guess marks active join the
@@ -198,8 +200,14 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       // kStallFraction^(1/2) (1 + ‖x‖)) without going down (‖v‖² not below the previous one by
       // kStallFraction relative) is a stall when x came back to where the previous one was (‖x‖
       // the same to kStallFraction relative: a cycle), or when only rows of W left since (no
-      // hard row: a W row whose multiplier is of the wrong sign at the level of rounding leaves,
-      // the step crosses it again, and x slides along a direction the level does not see). A
+      // hard row) and one of them is back in W (a slide: a W row whose multiplier is of the
+      // wrong sign at the level of rounding leaves, the step crosses it again, and x slides
+      // along a direction the level does not see). A walk along a flat optimal face on which
+      // other W rows leave, none returning, is progress, not a stall. A slide may end too, by
+      // reaching another row: a random hierarchy of lexls_golden ("large 30 warm") slides by
+      // ~0.1 a round (row 50 leaves and rejoins, ‖v‖² the same) for 9 rounds and more, and
+      // then converges in 67 iterations; given up after 9 rounds it restarted cold, 660 in all.
+      // So a slide is given up after kSlideFactor times as many rounds as a cycle. A
       // warm start that meets more than degenerate_steps_before_bland of them in a row is given
       // up at once, and the driver restarts cold as at the warm budget (at most once: the cold
       // attempt has no guess and never gives up so). Optima reached without moving, or after
@@ -214,12 +222,22 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       const bool flat = moved > std::sqrt(kStallFraction) * (1.0 + x_norm) &&
                         level_sq >= optimum_sq * (1.0 - kStallFraction);
       const bool came_back = std::abs(x_norm - optimum_x_norm) <= kStallFraction * (1.0 + x_norm);
-      const bool back = flat && (came_back || (objective_dropped && !hard_dropped));
+      // A slide: a W row that left since the last optimum is back in W here (it was crossed again).
+      bool rejoined = false;
+      for (const Index i : dropped_rows) {
+        const Row s = ws.status[static_cast<std::size_t>(i)];
+        rejoined = rejoined || s == Row::kObjUpper || s == Row::kObjLower;
+      }
+      const bool back = flat && came_back;
+      const bool slide = flat && !came_back && objective_dropped && !hard_dropped && rejoined;
       stalled_optima = back ? stalled_optima + 1 : 0;
-      if (warm_started && stalled_optima > ws.settings->degenerate_steps_before_bland) return Status::kIterationLimit;
+      slid_optima = slide ? slid_optima + 1 : 0;
+      const Index b = ws.settings->degenerate_steps_before_bland;
+      if (warm_started && (stalled_optima > b || slid_optima > kSlideFactor * b)) return Status::kIterationLimit;
       optimum_sq = level_sq;
       optimum_x_norm = x_norm;
       objective_dropped = hard_dropped = false;
+      dropped_rows.clear();
       moved = 0.0;
     }
     const double dual_tol = ws.settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
@@ -272,6 +290,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
         } else {
           if (ws.r_valid && !r_remove_row(ws, i)) ws.r_valid = false;
           s = Row::kInactive;
+          dropped_rows.push_back(i);
         }
       }
       ws.d_stale = true;

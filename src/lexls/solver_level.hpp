@@ -4,6 +4,8 @@
 // reads: the polish of the current level, the warm-start mode and the anti-cycling rule.
 #pragma once
 
+#include <vector>
+
 #include <span>
 
 #include "solver_workspace.hpp"
@@ -13,6 +15,9 @@ namespace crowdwalk::lexls::detail {
 // A warm start's optimum on an active set that is not below the best one so far by this fraction
 // of it makes no progress (LevelSolver::iterate gives a warm start that stalls up).
 inline constexpr double kStallFraction = 1e-12;
+// A warm start's slides (iterate) are given up after this many times degenerate_steps_before_bland
+// rounds in a row, cycles after degenerate_steps_before_bland.
+inline constexpr Index kSlideFactor = 4;
 
 // A step z that solve_step computed with a direction the level does not see left at zero is used
 // only while ‖R z − d‖ < kDeadStepResidual ‖d‖, i.e. while it goes down on R's own model of the
@@ -85,9 +90,11 @@ class LevelSolver {
   double optimum_sq = 0.0;         // the level's ‖v‖² at its last optimum on an active set (see iterate)
   double optimum_x_norm = 0.0;     // ‖x‖ there
   Index stalled_optima = 0;        // consecutive optima on an active set that came back to the one before
+  Index slid_optima = 0;           // consecutive optima reached by a slide (see iterate)
   double moved = 0.0;              // the length of x's path since the last optimum on an active set
   bool objective_dropped = false;  // rows of W left since the last optimum on an active set (see iterate)
   bool hard_dropped = false;       // hard rows left (or the vertex test ran) since then
+  std::vector<Index> dropped_rows;  // the rows of W that left since then (a slide is one coming back)
 };
 
 }  // namespace crowdwalk::lexls::detail

@@ -11,9 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "crowdwalk/core/random.hpp"
 #include "crowdwalk/lexls/io.hpp"
 #include "crowdwalk/lexls/solver.hpp"
 #include "oracle.hpp"
+#include "random_hierarchy.hpp"
 #include "test_data.hpp"
 #include "test_solver_checks.hpp"
 
@@ -384,6 +386,28 @@ TEST(LexlsSolverData, AWarmStartThatSlidesRestartsCold) {
   ASSERT_EQ(answer.info.status, Status::kSolved);
   expect_warm_as_cold(h, answer, cold);
   EXPECT_LT(answer.info.iterations, 2 * (m + n) + 10);
+}
+
+// A slide that ends is not given up (doc/solver.md, "A warm start that cycles or slides"): the
+// seeded random hierarchy "large 30" of lexls_golden (tests/lexls/golden.cpp: seed 9030,
+// large_spec()), warm-started from its own cold answer on the same Solver, slides on one row for
+// more than 9 rounds and then converges; given up after 9 slides it restarted cold (67 -> 660
+// iterations). It must converge warm, without the restart, to a lexicographic optimum by the
+// oracle's certificate (not to the cold answer's levels: cold, after 624 iterations and a detected
+// cycle, ends 8.6e-4 (5e-6 relative) above the warm answer at level 3, beyond expect_warm_as_cold's
+// tolerance; the certificate accepts both).
+TEST(LexlsSolverData, ASlideThatEndsIsNotGivenUp) {
+  crowdwalk::Random rng(9030);
+  const Hierarchy h = testing::random_hierarchy(rng, testing::large_spec());
+  Solver solver;
+  const Result cold = solver.solve(h);
+  ASSERT_EQ(cold.info.status, Status::kSolved);
+  const Result warm = solver.solve(h, WarmStart{cold.x, cold.working_set});
+  ASSERT_EQ(warm.info.status, Status::kSolved);
+  EXPECT_FALSE(warm.info.warm_restarted);
+  EXPECT_LT(warm.info.iterations, cold.info.iterations);
+  EXPECT_EQ(contract_errors(h, warm), "");
+  expect_lexicographically_optimal(h, warm.x);
 }
 
 // The hint changes the work, never the answer, on every dear cycle of tests/data/tail (doc/solver.md,
