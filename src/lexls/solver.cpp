@@ -158,10 +158,10 @@ bool first_level_beyond_checks(const detail::Workspace& ws, const Hierarchy& hie
   return level_sq > detail::kDualCheckFactor * detail::kDualCheckFactor * tolerance_sq;
 }
 
-// The first level's ‖v‖² at the current x (its rows' values recomputed from x).
-double first_level_sq_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy) {
+// Level j's ‖v‖² at the current x (its rows' values recomputed from x).
+double level_sq_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy, Index j) {
   double sum = 0.0;
-  for (Index i = hierarchy.level_begin(0); i < hierarchy.level_end(0); ++i) {
+  for (Index i = hierarchy.level_begin(j); i < hierarchy.level_end(j); ++i) {
     const double yi = ws.row_dot(i, ws.x);
     const double v = yi - std::clamp(yi, hierarchy.lower[i], hierarchy.upper[i]);
     sum += v * v;
@@ -171,13 +171,7 @@ double first_level_sq_at_x(const detail::Workspace& ws, const Hierarchy& hierarc
 
 // Level j conflicts at the current x (its rows' values recomputed from x).
 bool level_conflicts_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy, Index j) {
-  double sum = 0.0;
-  for (Index i = hierarchy.level_begin(j); i < hierarchy.level_end(j); ++i) {
-    const double yi = ws.row_dot(i, ws.x);
-    const double v = yi - std::clamp(yi, hierarchy.lower[i], hierarchy.upper[i]);
-    sum += v * v;
-  }
-  return level_conflicts(ws, hierarchy, j, sum);
+  return level_conflicts(ws, hierarchy, j, level_sq_at_x(ws, hierarchy, j));
 }
 
 // The same for every level above the last, before the last level is solved (the levels above
@@ -356,7 +350,7 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
   for (;;) {  // twice at most: warm, then cold when the warm start gave up
     for (; level < levels && status == Status::kSolved; ++level) {
       if (impl_->probe && level + 1 == levels && !levels_above_last_conflict(ws, hierarchy) &&
-          !first_level_beyond_checks(ws, hierarchy, first_level_sq_at_x(ws, hierarchy))) {
+          !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
         impl_->gave_up = true;  // the expected conflict is not there: the caller starts again, dual path first
         return status;
       }

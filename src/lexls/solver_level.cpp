@@ -29,7 +29,7 @@ Status LevelSolver::solve_level(Index begin, Index end, std::span<const RowState
   stalled_optima = 0;
   slid_optima = 0;
   moved = 0.0;
-  objective_dropped = hard_dropped = false;
+  hard_dropped = false;
   dropped_rows.clear();
   // A level that every row satisfies at x (within the feasibility tolerance, equalities
   // included) is solved where it stands: its optimum is zero. Its equality rows still become
@@ -229,14 +229,14 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
         rejoined = rejoined || s == Row::kObjUpper || s == Row::kObjLower;
       }
       const bool back = flat && came_back;
-      const bool slide = flat && !came_back && objective_dropped && !hard_dropped && rejoined;
+      const bool slide = flat && !came_back && !hard_dropped && rejoined;
       stalled_optima = back ? stalled_optima + 1 : 0;
       slid_optima = slide ? slid_optima + 1 : 0;
       const Index b = ws.settings->degenerate_steps_before_bland;
       if (warm_started && (stalled_optima > b || slid_optima > kSlideFactor * b)) return Status::kIterationLimit;
       optimum_sq = level_sq;
       optimum_x_norm = x_norm;
-      objective_dropped = hard_dropped = false;
+      hard_dropped = false;
       dropped_rows.clear();
       moved = 0.0;
     }
@@ -267,7 +267,6 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       }
     }
     if (objective_drops > 0) {
-      objective_dropped = true;
       exact_landed = false;
       ++ws.info.iterations;
       note_step(0.0);

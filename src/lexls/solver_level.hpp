@@ -92,8 +92,7 @@ class LevelSolver {
   Index stalled_optima = 0;        // consecutive optima on an active set that came back to the one before
   Index slid_optima = 0;           // consecutive optima reached by a slide (see iterate)
   double moved = 0.0;              // the length of x's path since the last optimum on an active set
-  bool objective_dropped = false;  // rows of W left since the last optimum on an active set (see iterate)
-  bool hard_dropped = false;       // hard rows left (or the vertex test ran) since then
+  bool hard_dropped = false;       // hard rows left (or the vertex test ran) since the last optimum on an active set
   std::vector<Index> dropped_rows;  // the rows of W that left since then (a slide is one coming back)
 };
 
