@@ -2,6 +2,7 @@
 #include "solver_hard_set.hpp"
 
 #include "solver_factor.hpp"
+#include "solver_products.hpp"
 
 namespace crowdwalk::lexls::detail {
 
@@ -13,7 +14,7 @@ void project_row(Workspace& ws, Index i) {
   } else if (s >= 0) {
     ws.w.head(ws.n) = ws.simple_coef[i] * ws.Q.topLeftCorner(ws.n, ws.n).row(s).transpose();
   } else {
-    ws.w.head(ws.n).noalias() = ws.Q.topLeftCorner(ws.n, ws.n).transpose() * ws.h->A.row(i).transpose();
+    q_transpose_times_row(ws, i, ws.w);
   }
 }
 

@@ -8,6 +8,7 @@
 #include "solver_factor.hpp"
 #include "solver_hard_set.hpp"
 #include "solver_polish.hpp"
+#include "solver_products.hpp"
 
 namespace crowdwalk::lexls::detail {
 
@@ -132,7 +133,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
     if (exact && dx_norm == 0.0) exact_landed = true;
     if (dx_norm > 0.0) {
       // Ratio test over the inactive rows of [0, checked_end).
-      ws.dy.head(checked_end).noalias() = ws.h->A.topRows(checked_end) * ws.dx.head(ws.n);
+      rows_times(ws, checked_end, ws.dx, ws.dy);
       // The hard rows first (the line search needs their bound), then the rest: the same
       // answer as one pass over [0, checked_end), ties going to the smallest index.
       const Index hard_end = std::min(begin, checked_end);
@@ -455,6 +456,18 @@ bool LevelSolver::vertex_passive_set(Index guard) {
   const double rank_tol = ws.settings->rank_tolerance;
   std::array<Index, kVertexExcluded> excluded{};
   Index excluded_count = 0;
+  // The rows of the levels above at a bound at x, and at which: x does not move in the test, so
+  // they are found once (the active inequalities among them, which can leave, included); each
+  // outer step looks at those of them that are inactive then, in row order.
+  Index at_bound = 0;
+  for (Index i = 0; i < ws.level_begin_; ++i) {
+    const Row s = ws.status[static_cast<std::size_t>(i)];
+    if (s != Row::kInactive && s != Row::kHardLower && s != Row::kHardUpper) continue;
+    const double tol = ws.feas_tol(i);
+    const bool at_upper = ws.up[i] < kInfinity && std::abs(ws.y[i] - ws.up[i]) <= tol;
+    const bool at_lower = !at_upper && ws.lo[i] > -kInfinity && std::abs(ws.y[i] - ws.lo[i]) <= tol;
+    if (at_upper || at_lower) ws.vertex_rows[static_cast<std::size_t>(at_bound++)] = {i, at_upper};
+  }
   // Start from the active set with its coefficients clamped at zero: the first interpolation
   // then removes every row of the wrong sign at once.
   signed_multipliers();
@@ -502,12 +515,9 @@ bool LevelSolver::vertex_passive_set(Index guard) {
     Index best = -1;
     bool best_upper = false;
     double best_w = 0.0;
-    for (Index i = 0; i < ws.level_begin_; ++i) {
+    for (Index b = 0; b < at_bound; ++b) {
+      const auto [i, at_upper] = ws.vertex_rows[static_cast<std::size_t>(b)];
       if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
-      const double tol = ws.feas_tol(i);
-      const bool at_upper = ws.up[i] < kInfinity && std::abs(ws.y[i] - ws.up[i]) <= tol;
-      const bool at_lower = !at_upper && ws.lo[i] > -kInfinity && std::abs(ws.y[i] - ws.lo[i]) <= tol;
-      if (!at_upper && !at_lower) continue;
       if (std::find(excluded.begin(), excluded.begin() + excluded_count, i) != excluded.begin() + excluded_count) {
         continue;
       }
@@ -539,7 +549,7 @@ bool LevelSolver::vertex_passive_set(Index guard) {
 bool LevelSolver::vertex_step(Index begin, Index end) {
   ws.dx.head(ws.n) *= -1.0;
   const double dx_norm = ws.dx.head(ws.n).norm();
-  ws.dy.head(end).noalias() = ws.h->A.topRows(end) * ws.dx.head(ws.n);
+  rows_times(ws, end, ws.dx, ws.dy);
   double alpha_hard = std::numeric_limits<double>::infinity();
   Index blocking = -1;
   bool at_upper = false;

@@ -2,6 +2,7 @@
 #include "solver_factor.hpp"
 #include "solver_hard_set.hpp"
 #include "solver_level.hpp"
+#include "solver_products.hpp"
 
 namespace crowdwalk::lexls::detail {
 
@@ -91,7 +92,7 @@ void LevelSolver::guided_step(Index begin, Index end, std::span<const RowState> 
     bool at_upper = false;
     const bool finite = std::isfinite(dx_norm);
     if (finite && dx_norm > 0.0) {
-      ws.dy.head(end).noalias() = ws.h->A.topRows(end) * ws.dx.head(ws.n);
+      rows_times(ws, end, ws.dx, ws.dy);
       ratio_test(0, end, dx_norm, &alpha, &blocking, &at_upper);
       ws.x.head(ws.n) += alpha * ws.dx.head(ws.n);
       ws.y.head(end) += alpha * ws.dy.head(end);

@@ -34,6 +34,12 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   next.house.resize(nn + 1);
   next.pivot.resize(static_cast<std::size_t>(nn));
   next.basic_z.resize(nn);
+  next.vertex_rows.resize(static_cast<std::size_t>(mm));
+  next.packet_index.resize(static_cast<std::size_t>(mm * nn));
+  next.packet_begin.resize(static_cast<std::size_t>(mm + 1));
+  next.block_index.resize(static_cast<std::size_t>((mm / kBlockRows + 1) * nn));
+  next.block_begin.resize(static_cast<std::size_t>(mm / kBlockRows + 2));
+  next.packet_seen.resize(static_cast<std::size_t>(nn));
   next.d.resize(nn);
   next.z.resize(nn);
   next.w.resize(nn);
@@ -53,6 +59,7 @@ void Workspace::start(const Eigen::Ref<const Vector>* x0) {
   k = 0;
   updates_since_refactor = 0;
   r_valid = false;
+  packets_ready = false;  // h may be another hierarchy
   reset_q();
   std::fill(status.begin(), status.begin() + m, Row::kPending);
   if (x0 != nullptr) {

@@ -108,6 +108,7 @@ inline constexpr Index kWarmBudgetPerRow = 2;            // see Solver::solve_im
 inline constexpr double kDualRegularization = 1e-10;      // see DualPath::dual_factor (G singular)
 inline constexpr Index kDualRefineSteps = 12;            // see DualPath::dual_refine (G regularized)
 inline constexpr double kDualRefineConverged = 1e-12;    // see DualPath::dual_refine (G regularized)
+inline constexpr Index kBlockRows = 4;                  // see index_packets (rows sharing a packet list)
 inline constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see DualPath::project
 
 struct Workspace {
@@ -154,6 +155,18 @@ struct Workspace {
   Vector house;                    // (n + 1) scratch of householder_r
   std::vector<Index> pivot;        // (n) column order of exact_step's pivoted factorization
   Vector basic_z;                  // (n) exact_step's basic solution, in pivoted order
+  std::vector<std::pair<Index, bool>> vertex_rows;  // (m) the vertex test's rows at a bound (row, at its upper one)
+
+  // ---- A's nonzero packets (solver_products): the SIMD packets of Eigen's products (P consecutive
+  // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],
+  // packet_begin[i + 1]), those of any row of rows [4b, 4b + 4) block_index[block_begin[b],
+  // block_begin[b + 1]); found at the first product that asks after start() (index_packets)
+  std::vector<std::int32_t> packet_index;  // (m n) at most
+  std::vector<std::int32_t> packet_begin;  // (m + 1)
+  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ n) at most
+  std::vector<std::int32_t> block_begin;   // (⌈m/4⌉ + 1)
+  std::vector<std::uint8_t> packet_seen;   // (n) scratch of index_packets
+  bool packets_ready = false;
 
   // ---- counters
   Info info;

@@ -1,7 +1,10 @@
 crowdwalk_add_test(test_lexls SOURCES test_hierarchy.cpp test_io.cpp DEPENDS crowdwalk::lexls)
 # Solver tests and their independent oracles (doc/solver-testing.md).
 target_sources(test_lexls PRIVATE oracle.cpp random_hierarchy.cpp test_solver_oracles.cpp test_solver.cpp
-               test_solver_data.cpp test_solver_dual.cpp test_solver_faults.cpp test_solver_degenerate.cpp)
+               test_solver_data.cpp test_solver_dual.cpp test_solver_faults.cpp test_solver_degenerate.cpp
+               test_solver_products.cpp)
+# test_solver_products.cpp checks a private kernel of src/lexls against Eigen, bit for bit.
+target_include_directories(test_lexls PRIVATE ${PROJECT_SOURCE_DIR}/src/lexls)
 # solve() never allocates once sized: counting malloc family, so a program of its own. Not in a
 # sanitizer build, where AddressSanitizer interposes the same functions (doc/reliability.md).
 if(NOT CROWDWALK_SANITIZE)

@@ -1,0 +1,144 @@
+// Products over a row's nonzero packets, rounded as Eigen's dense ones (see solver_products.hpp).
+#include "solver_products.hpp"
+
+#include <algorithm>
+#include <array>
+
+namespace crowdwalk::lexls::detail {
+
+namespace {
+
+using Packet = Eigen::internal::packet_traits<double>::type;
+constexpr Index kPacket = Eigen::internal::packet_traits<double>::size;
+static_assert(kBlockRows == 4, "packet_dot4 takes the rows of a block");
+
+// Σ_j u_j v_j as Eigen's row-major product computes a row of an even row count: one accumulator
+// over the full packets (here only those of [first, last): the others are zeros of u or v), its
+// lanes summed, then the columns past the last full packet one by one, added to a zero.
+double packet_dot(const double* u, const double* v, const std::int32_t* first, const std::int32_t* last, Index n) {
+  Packet c = Eigen::internal::pset1<Packet>(0.0);
+  for (const std::int32_t* p = first; p != last; ++p) {
+    const Index j = static_cast<Index>(*p) * kPacket;
+    c = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u + j), Eigen::internal::ploadu<Packet>(v + j), c);
+  }
+  double cc = Eigen::internal::predux(c);
+  for (Index j = n / kPacket * kPacket; j < n; ++j) cc += u[j] * v[j];
+  return 0.0 + cc;
+}
+
+// packet_dot of four rows u[0..3] with the same v over the same packets (each packet of v loaded
+// once, as Eigen's kernel does for its blocks of rows): out[0..3].
+void packet_dot4(const std::array<const double*, 4>& u, const double* v, const std::int32_t* first,
+                 const std::int32_t* last, Index n, double* out) {
+  Packet c0 = Eigen::internal::pset1<Packet>(0.0), c1 = c0, c2 = c0, c3 = c0;
+  for (const std::int32_t* p = first; p != last; ++p) {
+    const Index j = static_cast<Index>(*p) * kPacket;
+    const Packet b = Eigen::internal::ploadu<Packet>(v + j);
+    c0 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[0] + j), b, c0);
+    c1 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[1] + j), b, c1);
+    c2 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[2] + j), b, c2);
+    c3 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[3] + j), b, c3);
+  }
+  double cc0 = Eigen::internal::predux(c0), cc1 = Eigen::internal::predux(c1);
+  double cc2 = Eigen::internal::predux(c2), cc3 = Eigen::internal::predux(c3);
+  for (Index j = n / kPacket * kPacket; j < n; ++j) {
+    const double b = v[j];
+    cc0 += u[0][j] * b;
+    cc1 += u[1][j] * b;
+    cc2 += u[2][j] * b;
+    cc3 += u[3][j] * b;
+  }
+  out[0] = 0.0 + cc0;
+  out[1] = 0.0 + cc1;
+  out[2] = 0.0 + cc2;
+  out[3] = 0.0 + cc3;
+}
+
+// Eigen's own product for a single row (its kernel with one row: the loop that finishes the last
+// row of an odd count), all n columns.
+double eigen_row(const double* u, const double* v, Index n) {
+  using LhsMapper = Eigen::internal::const_blas_data_mapper<double, Index, Eigen::RowMajor>;
+  using RhsMapper = Eigen::internal::const_blas_data_mapper<double, Index, Eigen::ColMajor>;
+  double out = 0.0;
+  Eigen::internal::general_matrix_vector_product<Index, double, LhsMapper, Eigen::RowMajor, false, double, RhsMapper,
+                                                 false>::run(1, n, LhsMapper(u, n), RhsMapper(v, 1), &out, 1, 1.0);
+  return out;
+}
+
+}  // namespace
+
+void index_packets(Workspace& ws) {
+  const Index full = ws.n / kPacket;
+  std::int32_t next = 0, next_block = 0;
+  for (Index top = 0; top < ws.m; top += kBlockRows) {
+    std::fill(ws.packet_seen.begin(), ws.packet_seen.begin() + full, std::uint8_t{0});
+    for (Index i = top; i < std::min(top + kBlockRows, ws.m); ++i) {
+      ws.packet_begin[static_cast<std::size_t>(i)] = next;
+      const double* row = ws.h->A.row(i).data();
+      for (Index p = 0; p < full; ++p) {
+        bool any = false;
+        for (Index q = 0; q < kPacket; ++q) any = any || row[p * kPacket + q] != 0.0;
+        if (!any) continue;
+        ws.packet_index[static_cast<std::size_t>(next++)] = static_cast<std::int32_t>(p);
+        ws.packet_seen[static_cast<std::size_t>(p)] = 1;
+      }
+    }
+    ws.block_begin[static_cast<std::size_t>(top / kBlockRows)] = next_block;
+    for (Index p = 0; p < full; ++p) {
+      if (ws.packet_seen[static_cast<std::size_t>(p)] != 0) ws.block_index[static_cast<std::size_t>(next_block++)] = static_cast<std::int32_t>(p);
+    }
+  }
+  ws.packet_begin[static_cast<std::size_t>(ws.m)] = next;
+  ws.block_begin[static_cast<std::size_t>((ws.m + kBlockRows - 1) / kBlockRows)] = next_block;
+  ws.packets_ready = true;
+}
+
+void rows_times(Workspace& ws, Index count, const Vector& v, Vector& out) {
+  const Index n = ws.n;
+  // One row is Eigen's dot product, another order; a non-finite v turns 0 · v_j into NaN.
+  if (count < 2 || !v.head(n).allFinite()) {
+    out.head(count).noalias() = ws.h->A.topRows(count) * v.head(n);
+    return;
+  }
+  if (!ws.packets_ready) index_packets(ws);
+  const std::int32_t* index = ws.block_index.data();
+  const auto& begin = ws.block_begin;
+  const Index paired = count - count % 2;  // the rows Eigen takes in blocks of 8, 4 and 2
+  // Each row over its block's packets (a row's result does not depend on which of its zero
+  // packets are skipped).
+  Index i = 0;
+  for (; i + kBlockRows <= paired; i += kBlockRows) {
+    const auto b = static_cast<std::size_t>(i / kBlockRows);
+    const std::array<const double*, 4> rows{ws.h->A.row(i).data(), ws.h->A.row(i + 1).data(),
+                                            ws.h->A.row(i + 2).data(), ws.h->A.row(i + 3).data()};
+    packet_dot4(rows, v.data(), index + begin[b], index + begin[b + 1], n, &out[i]);
+  }
+  for (; i < paired; ++i) {
+    const auto b = static_cast<std::size_t>(i / kBlockRows);
+    out[i] = packet_dot(ws.h->A.row(i).data(), v.data(), index + begin[b], index + begin[b + 1], n);
+  }
+  if (paired < count) out[paired] = eigen_row(ws.h->A.row(paired).data(), v.data(), n);
+}
+
+void q_transpose_times_row(Workspace& ws, Index i, Vector& out) {
+  const Index n = ws.n;
+  if (n < 2) {
+    out.head(n).noalias() = ws.Q.topLeftCorner(n, n).transpose() * ws.h->A.row(i).transpose();
+    return;
+  }
+  if (!ws.packets_ready) index_packets(ws);
+  const double* a = ws.h->A.row(i).data();
+  const std::int32_t* first = ws.packet_index.data() + ws.packet_begin[static_cast<std::size_t>(i)];
+  const std::int32_t* last = ws.packet_index.data() + ws.packet_begin[static_cast<std::size_t>(i) + 1];
+  // Row c of Qᵀ is column c of Q (contiguous); a's zero packets are skipped in every one.
+  const Index paired = n - n % 2;
+  Index c = 0;
+  for (; c + kBlockRows <= paired; c += kBlockRows) {
+    const std::array<const double*, 4> columns{&ws.Q(0, c), &ws.Q(0, c + 1), &ws.Q(0, c + 2), &ws.Q(0, c + 3)};
+    packet_dot4(columns, a, first, last, n, &out[c]);
+  }
+  for (; c < paired; ++c) out[c] = packet_dot(&ws.Q(0, c), a, first, last, n);
+  if (paired < n) out[paired] = eigen_row(&ws.Q(0, paired), a, n);
+}
+
+}  // namespace crowdwalk::lexls::detail

@@ -1,0 +1,128 @@
+// src/lexls/solver_products: the products over a row's nonzero packets give Eigen's dense
+// products bit for bit (the level-by-level method's answers depend on it: doc/solver.md,
+// "Products over a row's nonzero packets").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+#include "crowdwalk/core/random.hpp"
+#include "crowdwalk/lexls/hierarchy.hpp"
+#include "solver_products.hpp"
+
+namespace crowdwalk::lexls {
+namespace {
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A value whose magnitude spans 2^-30 .. 2^30, so that the order of a sum shows in its last bits.
+double spread(Random& rng) { return rng.normal() * std::ldexp(1.0, static_cast<int>(rng.uniform(-30.0, 30.0))); }
+
+// m × n rows of the MPC's kind: runs of zeros (whole packets and single entries), some −0.
+Hierarchy sparse_rows(Random& rng, Index n, Index m) {
+  const std::vector<Index> sizes{m};
+  Hierarchy h(n, sizes);
+  for (Index i = 0; i < m; ++i) {
+    const double density = rng.uniform();
+    for (Index j = 0; j < n; ++j) {
+      const double u = rng.uniform();
+      h.A(i, j) = u < density ? spread(rng) : (u < density + 0.05 ? -0.0 : 0.0);
+    }
+  }
+  return h;
+}
+
+struct Fixture {
+  Hierarchy h;
+  detail::Workspace ws;
+  Fixture(Random& rng, Index n, Index m) : h(sparse_rows(rng, n, m)) {
+    ws.reserve(n, m, 1);
+    ws.h = &h;
+    ws.n = n;
+    ws.m = m;
+    ws.packets_ready = false;
+  }
+};
+
+constexpr Index kSizes[] = {1, 2, 3, 4, 5, 7, 8, 9, 13, 16, 17, 40, 41, 58};
+
+TEST(LexlsSolverProducts, RowsTimesIsEigensProductBitForBit) {
+  Random rng(20261221);
+  Index order_sensitive = 0;  // rows where a plain left-to-right sum differs: the test can fail
+  for (const Index n : kSizes) {
+    for (const Index m : kSizes) {
+      Fixture f(rng, n, m);
+      Vector v(f.ws.cap_n);
+      for (Index j = 0; j < n; ++j) v[j] = spread(rng);
+      Vector expected(m);
+      Vector got(f.ws.cap_m);
+      for (Index count = 0; count <= m; ++count) {
+        expected.head(count).noalias() = f.h.A.topRows(count) * v.head(n);
+        got.setConstant(std::nan(""));
+        detail::rows_times(f.ws, count, v, got);
+        for (Index i = 0; i < count; ++i) {
+          ASSERT_TRUE(same_bits(expected[i], got[i]))
+              << "n " << n << ", m " << m << ", count " << count << ", row " << i << ": " << expected[i] << " vs "
+              << got[i];
+          double plain = 0.0;
+          for (Index j = 0; j < n; ++j) plain += f.h.A(i, j) * v[j];
+          order_sensitive += same_bits(plain, expected[i]) ? 0 : 1;
+        }
+      }
+    }
+  }
+  EXPECT_GT(order_sensitive, 1000);
+}
+
+TEST(LexlsSolverProducts, RowsTimesWithANonFiniteVectorIsEigens) {
+  Random rng(7);
+  Fixture f(rng, 9, 6);
+  Vector v = Vector::Zero(f.ws.cap_n);
+  v[3] = std::numeric_limits<double>::infinity();
+  Vector expected(6), got(f.ws.cap_m);
+  expected.noalias() = f.h.A * v.head(9);
+  detail::rows_times(f.ws, 6, v, got);
+  for (Index i = 0; i < 6; ++i) EXPECT_EQ(std::isnan(expected[i]), std::isnan(got[i])) << "row " << i;
+}
+
+TEST(LexlsSolverProducts, QTransposeTimesRowIsEigensProductBitForBit) {
+  Random rng(20261222);
+  for (const Index n : kSizes) {
+    for (const Index m : {Index{1}, Index{6}}) {
+      Fixture f(rng, n, m);
+      for (Index r = 0; r < n; ++r) {
+        for (Index c = 0; c < n; ++c) f.ws.Q(r, c) = spread(rng);
+      }
+      Vector expected(n), got(f.ws.cap_n);
+      for (Index i = 0; i < m; ++i) {
+        expected.noalias() = f.ws.Q.topLeftCorner(n, n).transpose() * f.h.A.row(i).transpose();
+        detail::q_transpose_times_row(f.ws, i, got);
+        for (Index c = 0; c < n; ++c) {
+          ASSERT_TRUE(same_bits(expected[c], got[c])) << "n " << n << ", row " << i << ", column " << c;
+        }
+      }
+    }
+  }
+}
+
+// The packet index is of the hierarchy the workspace holds at the product: a new one (start())
+// is indexed again.
+TEST(LexlsSolverProducts, StartIndexesANewHierarchy) {
+  Random rng(11);
+  Fixture f(rng, 8, 8);
+  Vector v(f.ws.cap_n);
+  for (Index j = 0; j < 8; ++j) v[j] = spread(rng);
+  Vector got(f.ws.cap_m), expected(8);
+  detail::rows_times(f.ws, 8, v, got);
+  Hierarchy other = sparse_rows(rng, 8, 8);
+  f.ws.h = &other;
+  f.ws.start(nullptr);
+  detail::rows_times(f.ws, 8, v, got);
+  expected.noalias() = other.A * v.head(8);
+  for (Index i = 0; i < 8; ++i) EXPECT_TRUE(same_bits(expected[i], got[i])) << "row " << i;
+}
+
+}  // namespace
+}  // namespace crowdwalk::lexls
