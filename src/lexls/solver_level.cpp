@@ -435,11 +435,13 @@ void LevelSolver::vertex_test(Index begin, Index end, double dual_tol) {
 }
 
 // The active rows' least-squares coefficients of g, signed (≥ 0 is the right sign for an
-// inequality), in position order, into mu: T μ = −Yᵀ g.
-void LevelSolver::signed_multipliers() {
+// inequality), in position order, into mu: T μ = −Yᵀ g. Yᵀ g is kept in ws.y_g: its first *kept
+// entries are those of columns of Y that no update changed since they were computed (g does not
+// change during the vertex test; hard_add leaves Y's columns, hard_remove(p) those before p).
+void LevelSolver::signed_multipliers(Index* kept) {
   if (ws.k == 0) return;
-  ws.mu.head(ws.k).noalias() = ws.Q.leftCols(ws.k).topRows(ws.n).transpose() * ws.g.head(ws.n);
-  ws.mu.head(ws.k) *= -1.0;
+  *kept = q_columns_times(ws, std::min(*kept, ws.k), ws.k, ws.g, ws.y_g);
+  ws.mu.head(ws.k) = -ws.y_g.head(ws.k);
   ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(ws.mu.head(ws.k));
   for (Index c = 0; c < ws.k; ++c) {
     if (ws.status[static_cast<std::size_t>(ws.active_row[static_cast<std::size_t>(c)])] == Row::kHardLower) {
@@ -470,14 +472,15 @@ bool LevelSolver::vertex_passive_set(Index guard) {
   }
   // Start from the active set with its coefficients clamped at zero: the first interpolation
   // then removes every row of the wrong sign at once.
-  signed_multipliers();
+  Index kept = 0;  // the entries of ws.y_g still Yᵀ g (signed_multipliers)
+  signed_multipliers(&kept);
   for (Index c = 0; c < ws.k; ++c) ws.basic_z[c] = ws.hard_inequality_at(c) ? std::max(ws.mu[c], 0.0) : ws.mu[c];
   for (Index steps = 0;; ++steps) {
     if (steps > guard) return false;
     // Inner loop: the least-squares coefficients z (mu) on the passive set; if some inequality's
     // is not positive, move from basic_z toward z as far as every coefficient stays ≥ 0 and
     // remove the rows that reach zero (the objective ‖g − N c‖ decreases along the way).
-    signed_multipliers();
+    signed_multipliers(&kept);
     double alpha = 1.0;
     Index first = -1;
     for (Index c = 0; c < ws.k; ++c) {
@@ -495,6 +498,7 @@ bool LevelSolver::vertex_passive_set(Index guard) {
         if (!ws.hard_inequality_at(c) || (c != first && ws.basic_z[c] > 0.0)) continue;
         ws.status[static_cast<std::size_t>(ws.active_row[static_cast<std::size_t>(c)])] = Row::kInactive;
         hard_remove(ws, c);
+        kept = std::min(kept, c);
         for (Index t = c; t < ws.k; ++t) ws.basic_z[t] = ws.basic_z[t + 1];
       }
       continue;

@@ -59,7 +59,7 @@ class LevelSolver {
   [[nodiscard]] bool hard_inequality_multiplier(Index c, double* scaled) const;
   [[nodiscard]] bool step_goes_down(Index rr) const;
   void vertex_test(Index begin, Index end, double dual_tol);
-  void signed_multipliers();
+  void signed_multipliers(Index* kept);
   bool vertex_passive_set(Index guard);
   bool vertex_step(Index begin, Index end);
   Index level_breakpoints(Index begin, Index end, double dx_norm, double alpha_cap);

@@ -26,6 +26,18 @@ double packet_dot(const double* u, const double* v, const std::int32_t* first, c
   return 0.0 + cc;
 }
 
+// packet_dot over every full packet (a dense row).
+double packet_dot(const double* u, const double* v, Index n) {
+  Packet c = Eigen::internal::pset1<Packet>(0.0);
+  const Index full = n / kPacket * kPacket;
+  for (Index j = 0; j < full; j += kPacket) {
+    c = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u + j), Eigen::internal::ploadu<Packet>(v + j), c);
+  }
+  double cc = Eigen::internal::predux(c);
+  for (Index j = full; j < n; ++j) cc += u[j] * v[j];
+  return 0.0 + cc;
+}
+
 // packet_dot of four rows u[0..3] with the same v over the same packets (each packet of v loaded
 // once, as Eigen's kernel does for its blocks of rows): out[0..3].
 void packet_dot4(const std::array<const double*, 4>& u, const double* v, const std::int32_t* first,
@@ -85,7 +97,8 @@ void index_packets(Workspace& ws) {
     }
     ws.block_begin[static_cast<std::size_t>(top / kBlockRows)] = next_block;
     for (Index p = 0; p < full; ++p) {
-      if (ws.packet_seen[static_cast<std::size_t>(p)] != 0) ws.block_index[static_cast<std::size_t>(next_block++)] = static_cast<std::int32_t>(p);
+      if (ws.packet_seen[static_cast<std::size_t>(p)] == 0) continue;
+      ws.block_index[static_cast<std::size_t>(next_block++)] = static_cast<std::int32_t>(p);
     }
   }
   ws.packet_begin[static_cast<std::size_t>(ws.m)] = next;
@@ -139,6 +152,18 @@ void q_transpose_times_row(Workspace& ws, Index i, Vector& out) {
   }
   for (; c < paired; ++c) out[c] = packet_dot(&ws.Q(0, c), a, first, last, n);
   if (paired < n) out[paired] = eigen_row(&ws.Q(0, paired), a, n);
+}
+
+Index q_columns_times(Workspace& ws, Index first, Index count, const Vector& v, Vector& out) {
+  const Index n = ws.n;
+  if (count < 2 || n < 2) {
+    out.head(count).noalias() = ws.Q.leftCols(count).topRows(n).transpose() * v.head(n);
+    return 0;
+  }
+  const Index paired = count - count % 2;
+  for (Index c = first; c < paired; ++c) out[c] = packet_dot(&ws.Q(0, c), v.data(), n);
+  if (paired < count) out[paired] = eigen_row(&ws.Q(0, paired), v.data(), n);
+  return paired;
 }
 
 }  // namespace crowdwalk::lexls::detail

@@ -26,4 +26,11 @@ void rows_times(Workspace& ws, Index count, const Vector& v, Vector& out);
 // out[0, n) = Q(0:n, 0:n)ᵀ a_i, bitwise Eigen's product of the transposed block with the row.
 void q_transpose_times_row(Workspace& ws, Index i, Vector& out);
 
+// out[first, count) of Q(0:n, 0:count)ᵀ v (v: n entries, Q finite), bitwise what Eigen's
+// `out.head(count).noalias() = Q.leftCols(count).topRows(n).transpose() * v.head(n)` puts there;
+// out[0, first) is left as it is. Returns the entries of [0, count) that Eigen computes as it
+// would for any larger count (all but the last of an odd count, none of a count of 1), i.e.
+// those a later call with the same columns and v may keep as `first`.
+Index q_columns_times(Workspace& ws, Index first, Index count, const Vector& v, Vector& out);
+
 }  // namespace crowdwalk::lexls::detail

@@ -45,6 +45,7 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   next.w.resize(nn);
   next.g.resize(nn);
   next.mu.resize(nn);
+  next.y_g.resize(nn);
   next.Q.resize(nn, nn);
   next.T.resize(nn, nn);
   next.R.resize(nn, nn);

@@ -1,5 +1,5 @@
 // The solver's workspace: the data every stage of doc/solver.md's algorithm reads and writes,
-// and nothing else (the stages are the functions of solver_hard_set, solver_factor,
+// and nothing else (the stages are the functions of solver_hard_set, solver_factor, solver_products,
 // solver_level, solver_warm, solver_polish; the dual path keeps its own state, solver_dual).
 // Private to src/lexls. The names follow doc/solver.md:
 //
@@ -149,6 +149,7 @@ struct Workspace {
 
   // ---- scratch
   Vector w, g, mu;                 // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
+  Vector y_g;                      // (n) Yᵀ g in the vertex test (LevelSolver::signed_multipliers)
   std::vector<std::pair<double, Index>> breakpoints;  // (m) scratch of the line search
   RowMatrix gathered;              // (m × n) objective rows of a level, gathered for rebuild_r
   Matrix M;                        // ((m + n) × (n + 1)) scratch of rebuild_r

@@ -107,6 +107,35 @@ TEST(LexlsSolverProducts, QTransposeTimesRowIsEigensProductBitForBit) {
   }
 }
 
+// Yᵀ g over the first `count` columns of Q, with the entries a previous call kept: Eigen's product
+// of each count bit for bit, the kept entries included.
+TEST(LexlsSolverProducts, QColumnsTimesKeepsWhatEigenWouldRecompute) {
+  Random rng(20261223);
+  for (const Index n : kSizes) {
+    Fixture f(rng, n, 1);
+    for (Index r = 0; r < n; ++r) {
+      for (Index c = 0; c < n; ++c) f.ws.Q(r, c) = spread(rng);
+    }
+    Vector v(f.ws.cap_n);
+    for (Index j = 0; j < n; ++j) v[j] = spread(rng);
+    for (Index count = 0; count <= n; ++count) {
+      Vector out = Vector::Constant(f.ws.cap_n, std::nan(""));
+      const Index kept = detail::q_columns_times(f.ws, 0, count, v, out);
+      ASSERT_LE(kept, count);
+      for (Index later = std::max(kept, Index{1}); later <= n; ++later) {
+        Vector expected(later);
+        expected.noalias() = f.ws.Q.leftCols(later).topRows(n).transpose() * v.head(n);
+        Vector again = out;
+        detail::q_columns_times(f.ws, kept, later, v, again);
+        for (Index c = 0; c < later; ++c) {
+          ASSERT_TRUE(same_bits(expected[c], again[c]))
+              << "n " << n << ", kept " << kept << " of " << count << ", then " << later << ", column " << c;
+        }
+      }
+    }
+  }
+}
+
 // The packet index is of the hierarchy the workspace holds at the product: a new one (start())
 // is indexed again.
 TEST(LexlsSolverProducts, StartIndexesANewHierarchy) {
