@@ -155,31 +155,53 @@ void rebuild_r(Workspace& ws, Index begin, Index end) {
   householder_r(ws, rows + rr, rr);
 }
 
+namespace {
+
+// Folds the row [u(0 : size) | rhs] into the size × size triangle r and d by Givens rotations
+// (zero entries of u cost nothing); u is overwritten. Entry (c, col) of the triangle is
+// r[c · ld + col] when kRowMajor (a row of it contiguous: the rotation of the row with u is one
+// vectorized loop), else r[c + col · ld]. The same operations on the same entries either way.
+template <bool kRowMajor>
+void fold_into(double* r, Index ld, double* u, Index size, double* d, double rhs) {
+  for (Index c = 0; c < size; ++c) {
+    if (u[c] == 0.0) continue;
+    double& rcc = kRowMajor ? r[c * ld + c] : r[c + c * ld];
+    double rho = 0.0;
+    const Givens gv = Givens::zeroing(rcc, u[c], &rho);
+    rcc = rho;
+    u[c] = 0.0;
+    if constexpr (kRowMajor) {
+      double* __restrict row = r + c * ld;
+      double* __restrict rest = u;
+      for (Index col = c + 1; col < size; ++col) gv.apply(row[col], rest[col]);
+    } else {
+      for (Index col = c + 1; col < size; ++col) gv.apply(r[c + col * ld], u[col]);
+    }
+    gv.apply(d[c], rhs);
+  }
+}
+
+}  // namespace
+
 // R = εI, d = 0, then each row [M(j, 0:cols) | M(j, cols)] folded in by Givens rotations
-// (zero entries cost nothing).
+// (zero entries cost nothing), on R's rows held contiguous in r_rows; then R = r_rows.
 void fold_rows_into_r(Workspace& ws, Index rows, Index cols) {
-  ws.R.topLeftCorner(cols, cols).setZero();
-  ws.R.diagonal().head(cols).setConstant(ws.eps);
+  auto rows_of_r = ws.r_rows.topLeftCorner(cols, cols);
+  rows_of_r.setZero();
+  rows_of_r.diagonal().setConstant(ws.eps);
   ws.d.head(cols).setZero();
   for (Index j = 0; j < rows; ++j) {
     ws.w.head(cols) = ws.M.row(j).head(cols).transpose();
-    fold_row(ws, 0, cols, ws.M(j, cols));
+    fold_into<true>(ws.r_rows.data(), ws.r_rows.outerStride(), ws.w.data(), cols, ws.d.data(), ws.M(j, cols));
+    ++ws.info.factorization_updates;
   }
+  ws.R.topLeftCorner(cols, cols) = rows_of_r;
 }
 
 // Folds the row [w(offset : offset + size) | rhs] into R (size × size) and d by Givens
 // rotations (zero entries cost nothing); w's segment is overwritten.
 void fold_row(Workspace& ws, Index offset, Index size, double rhs) {
-  auto u = ws.w.segment(offset, size);
-  for (Index c = 0; c < size; ++c) {
-    if (u[c] == 0.0) continue;
-    double rho = 0.0;
-    const Givens gv = Givens::zeroing(ws.R(c, c), u[c], &rho);
-    ws.R(c, c) = rho;
-    u[c] = 0.0;
-    for (Index col = c + 1; col < size; ++col) gv.apply(ws.R(c, col), u[col]);
-    gv.apply(ws.d[c], rhs);
-  }
+  fold_into<false>(ws.R.data(), ws.R.outerStride(), ws.w.data() + offset, size, ws.d.data(), rhs);
   ++ws.info.factorization_updates;
 }
 

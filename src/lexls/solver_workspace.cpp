@@ -49,6 +49,7 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   next.Q.resize(nn, nn);
   next.T.resize(nn, nn);
   next.R.resize(nn, nn);
+  next.r_rows.resize(nn, nn);
   next.gathered.resize(mm, nn);
   next.M.resize(mm + nn, nn + 1);
   *this = std::move(next);

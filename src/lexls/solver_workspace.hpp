@@ -140,6 +140,7 @@ struct Workspace {
 
   // ---- level objective factorization (solver_factor)
   Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
+  RowMatrix r_rows;                // (n × n) R row by row while fold_rows_into_r builds it
   Vector d, z;                     // (n) each
   bool r_valid = false;
   bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
