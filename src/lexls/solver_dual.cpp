@@ -1,6 +1,7 @@
 // The dual path (doc/solver.md, "The dual path"): Goldfarb-Idnani on the last level under every row above.
 #include "solver_dual.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "solver_hard_set.hpp"
@@ -20,8 +21,17 @@ namespace {
 // same sequence of operations as in the full factorization (its updates in column order, then
 // one division; skipping a zero product changes at most the sign of a zero), so the result is
 // that of factoring from scratch, bit for bit (dual_factor's kept factors rely on it).
+//
+// The nonzeros of each row i ≥ lead of L before its diagonal are listed as they appear
+// (nz.row(i), nz_count[i] of them, columns in increasing order): those before lead from L₂₁'s
+// row, the others as each column j is finished (its entries below the diagonal, scanned eight
+// at a time where zero). Column j's updates run over row j's list, in the order of the loop
+// over every p < j that tested L_jp ≠ 0, so the operations are the same; where G is block
+// diagonal (LexLS's 88-variable file: 517 nonzeros in L), the scan of a row's n entries by a
+// stride of n is what it saves. dual_factor's J₀ loop reads the same lists.
 template <class Block>
-bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch) {
+bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch, IndexRowMatrix& nz,
+                    std::vector<Index>& nz_count) {
   for (Index i = lead; i < size; ++i) {
     auto l = scratch.head(lead);
     l = g.row(i).head(lead).transpose();
@@ -30,18 +40,28 @@ bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch) {
       if (l[p] != 0.0) l.segment(p + 1, lead - p - 1) -= l[p] * g.col(p).segment(p + 1, lead - p - 1);
     }
     g.row(i).head(lead) = l.transpose();
+    Index count = 0;
+    const double* e = l.data();
+    for (Index p = next_nonzero(e, 0, lead); p < lead; p = next_nonzero(e, p + 1, lead)) nz(i, count++) = p;
+    nz_count[static_cast<std::size_t>(i)] = count;
   }
   for (Index j = lead; j < size; ++j) {
     auto col = g.col(j).segment(j, size - j);
-    for (Index p = 0; p < j; ++p) {
-      const double ljp = g(j, p);
-      if (ljp != 0.0) col -= ljp * g.col(p).segment(j, size - j);
+    const Index count = nz_count[static_cast<std::size_t>(j)];
+    for (Index t = 0; t < count; ++t) {
+      const Index p = nz(j, t);
+      col -= g(j, p) * g.col(p).segment(j, size - j);
     }
     const double pivot = col[0];
     if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
     const double diag = std::sqrt(pivot);
     col[0] = diag;
     col.tail(size - j - 1) /= diag;
+    const double* e = col.data();
+    const Index len = size - j;
+    for (Index r = next_nonzero(e, 1, len); r < len; r = next_nonzero(e, r + 1, len)) {
+      nz(j + r, nz_count[static_cast<std::size_t>(j + r)]++) = j;
+    }
   }
   return true;
 }
@@ -54,6 +74,10 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   Matrix l(cap_n, cap_n), gram(cap_n, cap_n);
   Matrix j = Matrix::Zero(cap_n, cap_n);
   RowMatrix jr = RowMatrix::Zero(cap_n, cap_n);
+  std::vector<Index> jfirst(static_cast<std::size_t>(cap_n)), jlast(static_cast<std::size_t>(cap_n));
+  for (Index i = 0; i < cap_n; ++i) jfirst[static_cast<std::size_t>(i)] = i;  // j, jr: zero
+  IndexRowMatrix lnz(cap_n, cap_n);
+  std::vector<Index> lnz_count(static_cast<std::size_t>(cap_n));
   RowMatrix a(cap_m, cap_n);
   std::vector<Join> log(static_cast<std::size_t>(cap_m));
   std::vector<Index> listed(static_cast<std::size_t>(cap_m));
@@ -69,6 +93,8 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
     l.topLeftCorner(chol_n, chol_n) = chol_l.topLeftCorner(chol_n, chol_n);
     j.topLeftCorner(chol_n, chol_n) = chol_j.topLeftCorner(chol_n, chol_n);
     jr.topLeftCorner(chol_n, chol_n) = chol_jr.topLeftCorner(chol_n, chol_n);
+    std::copy_n(chol_jfirst.begin(), chol_n, jfirst.begin());
+    std::copy_n(chol_jlast.begin(), chol_n, jlast.begin());
     a.topLeftCorner(chol_rows, chol_n) = chol_a.topLeftCorner(chol_rows, chol_n);
   }
   dual_c.swap(c);
@@ -80,6 +106,10 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   chol_g.swap(gram);
   chol_j.swap(j);
   chol_jr.swap(jr);
+  chol_jfirst.swap(jfirst);
+  chol_jlast.swap(jlast);
+  chol_lnz.swap(lnz);
+  chol_lnz_count.swap(lnz_count);
   chol_a.swap(a);
   join_log.swap(log);
   dual_listed.swap(listed);
@@ -185,7 +215,7 @@ bool DualPath::dual_factor(Index begin) {
       if (lead == 0) {
         for (Index j = 0; j < ws.n; ++j) chol_g.col(j).segment(j, ws.n - j) = l.col(j).segment(j, ws.n - j);
       }
-      factored = cholesky_lower(l, ws.n, lead, ws.d);
+      factored = cholesky_lower(l, ws.n, lead, ws.d, chol_lnz, chol_lnz_count);
       if (factored) {
         const auto diag = l.diagonal().cwiseAbs();
         factored = diag.minCoeff() > kNormalConditioning * diag.maxCoeff();
@@ -212,33 +242,59 @@ bool DualPath::dual_factor(Index begin) {
       }
       l.diagonal().array() += chol_reg;
       ++ws.info.refactorizations;
-      if (!cholesky_lower(l, ws.n, 0, ws.d)) {
+      if (!cholesky_lower(l, ws.n, 0, ws.d, chol_lnz, chol_lnz_count)) {
         chol_n = 0;
         chol_reg = 0.0;
         return false;
       }
     }
     // Keep what L was computed from (the columns that changed).
-    for (Index r = 0; r < rows; ++r) {
-      chol_a.row(r).segment(lead, ws.n - lead) = ws.h->A.row(begin + r).segment(lead, ws.n - lead);
+    for (Index r = 0; r < rows; ++r) {  // row-major, both: contiguous
+      std::memcpy(chol_a.row(r).data() + lead, ws.h->A.row(begin + r).data() + lead,
+                  static_cast<std::size_t>(ws.n - lead) * sizeof(double));
     }
     chol_n = ws.n;
     chol_rows = rows;
     // J₀ = L⁻ᵀ (upper triangular) column by column from column lead: row i of L L⁻¹ = I gives
     //   J_{:,i} = (e_i − Σ_{q<i} L_iq J_{:,q}) / L_ii,
-    // axpys of J's earlier columns (contiguous, of length q + 1). The columns before lead are
-    // kept: computed by the same operations from the same L₁₁.
+    // axpys of J's earlier columns over the q of row i's nonzeros (cholesky_lower's lists, in
+    // increasing order), each on the rows [chol_jfirst[q], q] where column q can be nonzero;
+    // column i can then be nonzero from the least of those first rows (or i). The rows skipped
+    // hold +0 in J_{:,q}, and an entry of column i is never −0 (a sum of +0 and products, or a
+    // difference, is −0 only from −0 − (+0)), so subtracting L_iq × (+0) leaves it as it is:
+    // the skipped products change no bit of J₀. Column i of chol_j and chol_jr is zero outside
+    // rows [chol_jfirst[i], i] (the invariant reserve sets up), so only the rows from the least
+    // of its old and new first rows are written. The columns before lead are kept: computed by
+    // the same operations from the same L₁₁.
     auto j = chol_j.topLeftCorner(ws.n, ws.n);
     for (Index i = lead; i < ws.n; ++i) {
+      const Index count = chol_lnz_count[static_cast<std::size_t>(i)];
+      Index first = i;
+      for (Index t = 0; t < count; ++t) first = std::min(first, chol_jfirst[static_cast<std::size_t>(chol_lnz(i, t))]);
+      Index& kept_first = chol_jfirst[static_cast<std::size_t>(i)];
+      const Index from_row = std::min(first, kept_first);
       auto col = j.col(i);
-      col.setZero();
+      col.segment(from_row, i + 1 - from_row).setZero();
       col[i] = 1.0;
-      for (Index q = 0; q < i; ++q) {
-        const double liq = l(i, q);
-        if (liq != 0.0) col.head(q + 1) -= liq * j.col(q).head(q + 1);
+      for (Index t = 0; t < count; ++t) {
+        const Index q = chol_lnz(i, t);
+        const Index from = chol_jfirst[static_cast<std::size_t>(q)];
+        col.segment(from, q + 1 - from) -= l(i, q) * j.col(q).segment(from, q + 1 - from);
       }
-      col.head(i + 1) /= l(i, i);
-      chol_jr.col(i).head(i + 1) = col.head(i + 1);  // J₀ by rows: its column i
+      kept_first = first;
+      col.segment(first, i + 1 - first) /= l(i, i);
+      // J₀ by rows: its column i
+      chol_jr.col(i).segment(from_row, i + 1 - from_row) = col.segment(from_row, i + 1 - from_row);
+    }
+    // Row c of J₀ is zero after column max{i : chol_jfirst[i] ≤ c} (≥ c): a prefix maximum.
+    for (Index c = 0; c < ws.n; ++c) chol_jlast[static_cast<std::size_t>(c)] = c;
+    for (Index i = 0; i < ws.n; ++i) {
+      Index& last = chol_jlast[static_cast<std::size_t>(chol_jfirst[static_cast<std::size_t>(i)])];
+      last = std::max(last, i);
+    }
+    for (Index c = 1; c < ws.n; ++c) {
+      chol_jlast[static_cast<std::size_t>(c)] =
+          std::max(chol_jlast[static_cast<std::size_t>(c)], chol_jlast[static_cast<std::size_t>(c - 1)]);
     }
   }
   // L and J₀ are those of the previous solve, bit for bit, when every column was kept.
@@ -425,13 +481,17 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
     u.tail(ws.n - sv) = (sign * ws.simple_coef[p]) * chol_jr.row(sv).segment(sv, ws.n - sv).transpose();
   } else {
     // ũ = J₀ᵀ n = Σ_c n_c · (row c of J₀), over the row's nonzeros c (skipped eight at a time
-    // where they are zero): row c of J₀ is zero before c, so each term is an axpy of length
-    // n − c on a contiguous row. The rows above the last level are sparse (a controller's
-    // rows of early samples touch few jerks; LexLS's 88-variable file has rows of 2 to 10
-    // nonzeros), where the dense triangular product spent n²/2 products on zeros.
+    // where they are zero): row c of J₀ is zero before c and after chol_jlast[c], so each term
+    // is an axpy on columns [c, chol_jlast[c]] of a contiguous row. The rows above the last
+    // level are sparse (a controller's rows of early samples touch few jerks; LexLS's
+    // 88-variable file has rows of 2 to 10 nonzeros), where the dense triangular product spent
+    // n²/2 products on zeros; where G is block diagonal, so is J₀, and its rows are short. The
+    // columns skipped would add n_c × (+0) to entries of u that are never −0 (sums from +0):
+    // the same bits.
     const double* a = ws.h->A.row(p).data();  // row-major: contiguous
     for (Index c = next_nonzero(a, 0, ws.n); c < ws.n; c = next_nonzero(a, c + 1, ws.n)) {
-      u.tail(ws.n - c) += (sign * a[c]) * chol_jr.row(c).segment(c, ws.n - c).transpose();
+      const Index len = chol_jlast[static_cast<std::size_t>(c)] + 1 - c;
+      u.segment(c, len) += (sign * a[c]) * chol_jr.row(c).segment(c, len).transpose();
     }
   }
   Split split;

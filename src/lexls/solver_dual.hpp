@@ -12,6 +12,8 @@
 
 namespace crowdwalk::lexls::detail {
 
+using IndexRowMatrix = Eigen::Matrix<Index, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 class DualPath {
  public:
   explicit DualPath(Workspace& workspace) : ws(workspace) {}
@@ -77,6 +79,17 @@ class DualPath {
   Matrix chol_j;                   // (n × n) J₀ = L⁻ᵀ (upper triangle; zero below, always)
   RowMatrix chol_jr;               // (n × n) the same J₀ stored by rows (its rows contiguous:
                                    // ũ of a sparse row, dual_project)
+  // J₀'s sparsity, kept with it: column i of J₀ is zero above row chol_jfirst[i] (the first
+  // nonzero of e_i − Σ L_iq J₀[:, q] over the q with L_iq ≠ 0), so row c is zero after column
+  // chol_jlast[c] = max{i : chol_jfirst[i] ≤ c}. Both are bounds of the support, not of the
+  // values: where G is block diagonal (LexLS's 88-variable file: 554 nonzeros in J₀'s 3 916),
+  // J₀'s columns and a row's ũ are computed on the rows and columns that can be nonzero.
+  std::vector<Index> chol_jfirst;  // (n)
+  std::vector<Index> chol_jlast;   // (n)
+  // The nonzeros of L's rows before the diagonal (row i: chol_lnz_count[i] columns, increasing),
+  // listed by cholesky_lower for the rows it computed, read by J₀'s loop (dual_factor).
+  IndexRowMatrix chol_lnz;         // (n × n)
+  std::vector<Index> chol_lnz_count;  // (n)
   Matrix chol_g;                   // (n × n) scratch: G's lower triangle, for a regularized retry
   double chol_reg = 0.0;           // δ² when L is the factor of G + δ²I (G singular), else 0
   RowMatrix chol_a;                // (m × n) the last level's rows they were computed from
@@ -85,7 +98,7 @@ class DualPath {
   // first gram_count[r] entries, columns in order, and their values), kept with chol_a: while
   // a row's first lead columns agree bitwise with chol_a's, its entries in columns below
   // gram_valid[r] are this solve's too, and only its trailing columns are gathered again.
-  Eigen::Matrix<Index, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> gram_cols;  // (m × n)
+  IndexRowMatrix gram_cols;        // (m × n)
   RowMatrix gram_vals;             // (m × n)
   std::vector<Index> gram_count;   // (m)
   std::vector<Index> gram_valid;   // (m) the entries are those of the row's columns [0, gram_valid)

@@ -281,6 +281,39 @@ void expect_warm_within_budget(Solver& solver, const LexlsProblem& problem, cons
 // the level-by-level method does less work warm than cold. That is compared with the dual path
 // off (Settings::dual_path): with it, both totals hold the abandoned dual attempt (this
 // hierarchy's level 1 conflicts), whose iterations are the dual path's, not what this tests.
+// LexLS's file has a block diagonal G (36 of its 88 rows diagonal or zero), so J₀ = L⁻ᵀ is
+// sparse (554 nonzeros of 3 916) and the dual path computes its columns, and a row's ũ, on the
+// rows and columns that can be nonzero (DualPath::dual_factor, chol_jfirst / chol_jlast, and the
+// nonzeros of L's rows listed by cholesky_lower). A Solver that keeps its factors through a
+// change that fills J₀ (the last level's rows coupled to the variables it does not touch) and
+// back again (the kept columns then hold entries the new support does not have) must give each
+// answer bitwise as a fresh Solver does: the stored support is cleared where it shrinks.
+TEST(LexlsSolverData, ABlockDiagonalFactorKeepsFreshAnswers) {
+  const LexlsProblem problem = read_lexls(::crowdwalk::testing::repository_path("tests/data/lexls/walking_mpc_88vars_5levels.dat"));
+  const Hierarchy& h = problem.hierarchy;
+  ASSERT_TRUE(problem.solution_guess.has_value());
+  const WarmStart guess{*problem.solution_guess, problem.working_set};
+  Hierarchy coupled = h;  // every general row of the last level also touches one of x37..x50
+  const Index last = h.level_begin(h.num_levels() - 1);
+  for (Index i = last; i < h.num_rows(); ++i) {
+    if ((h.A.row(i).array() != 0.0).count() > 1) coupled.A(i, 36 + (i - last) % 14) = 0.01 * static_cast<double>(1 + (i - last) % 5);
+  }
+  Solver carried;
+  int checked = 0;
+  for (const Hierarchy* step : {&h, &coupled, &h, &coupled, &h}) {
+    for (const bool warm : {true, false}) {
+      const Result r = warm ? carried.solve(*step, guess) : carried.solve(*step);
+      Solver fresh;
+      const Result& f = warm ? fresh.solve(*step, guess) : fresh.solve(*step);
+      EXPECT_TRUE(testing::bitwise_equal(r, f)) << "solve " << checked << (warm ? " (warm)" : " (cold)");
+      EXPECT_EQ(r.info.iterations, f.info.iterations) << "solve " << checked;
+      EXPECT_TRUE(r.info.dual_path) << "solve " << checked;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 10);
+}
+
 TEST(LexlsSolverData, ADeferrableStopCycleConvergesWarm) {
   const LexlsProblem problem = tail_problem("deferrable-stop-cycle.dat");
   const Hierarchy& h = problem.hierarchy;
