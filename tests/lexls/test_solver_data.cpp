@@ -300,7 +300,7 @@ TEST(LexlsSolverData, ABlockDiagonalFactorKeepsFreshAnswers) {
   }
   Solver carried;
   int checked = 0;
-  for (const Hierarchy* step : {&h, &coupled, &h, &coupled, &h}) {
+  for (const Hierarchy* step : std::vector<const Hierarchy*>{&h, &coupled, &h, &coupled, &h}) {
     for (const bool warm : {true, false}) {
       const Result r = warm ? carried.solve(*step, guess) : carried.solve(*step);
       Solver fresh;
