@@ -81,6 +81,7 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   RowMatrix a(cap_m, cap_n);
   std::vector<Join> log(static_cast<std::size_t>(cap_m));
   std::vector<Index> listed(static_cast<std::size_t>(cap_m));
+  std::vector<RowBlock> blocks(static_cast<std::size_t>(cap_m));
   RowMatrix log_rows(cap_m, cap_n);
   Matrix log_q(cap_n, cap_n), log_t(cap_n, cap_n);
   decltype(gram_cols) cols(cap_m, cap_n);
@@ -113,6 +114,7 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   chol_a.swap(a);
   join_log.swap(log);
   dual_listed.swap(listed);
+  row_blocks.swap(blocks);
   join_rows.swap(log_rows);
   join_q.swap(log_q);
   join_t.swap(log_t);
@@ -379,6 +381,8 @@ void DualPath::dual_gram(Index begin, Index lead) {
 bool DualPath::dual_solve(std::span<const RowState> guess) {
   const Index top_end = ws.h->level_begin(ws.levels - 1);  // rows [0, top_end) are the constraints
   if (!dual_factor(top_end)) return false;
+  blocks_top = dual_blocks(0, top_end, 0);
+  blocks_all = dual_blocks(top_end, ws.m, blocks_top);
   // The previous solve's joins can be reused while they match (dual_join): only on the same J₀.
   join_replay = join_count > 0 && factor_unchanged && join_n == ws.n &&
                 join_rank_tolerance == ws.settings->rank_tolerance;
@@ -457,7 +461,7 @@ bool DualPath::dual_solve(std::span<const RowState> guess) {
     listed = kept;
     if (p < 0) {  // a full pass, from a fresh A x
       listed = 0;
-      ws.y.head(top_end).noalias() = ws.h->A.topRows(top_end) * ws.x.head(ws.n);
+      rows_times_x(0, blocks_top, ws.y);
       for (Index i = 0; i < top_end; ++i) {
         if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
         if (!consider(i, ws.y[i])) continue;
@@ -471,6 +475,56 @@ bool DualPath::dual_solve(std::span<const RowState> guess) {
     if (ws.info.iterations - before > 1) listed = 0;  // an active row left on the way: a full pass
   }
   return dual_refine(top_end);
+}
+
+// The rows [begin, end) as the blocks rows_times_x multiplies (from the first at `at` in
+// `blocks`; returns the end): each single-variable row alone (stop = −1), the runs of other
+// rows as one block each. A run of one row would be Eigen's dot product (another order of the
+// sum than its matrix-vector product's), so it takes a single-variable neighbour along.
+Index DualPath::dual_blocks(Index begin, Index end, Index at) {
+  Index i = begin;
+  while (i < end) {
+    if (ws.simple_var[static_cast<std::size_t>(i)] >= 0) {
+      row_blocks[static_cast<std::size_t>(at++)] = RowBlock{i, -1};
+      ++i;
+      continue;
+    }
+    Index stop = i + 1;
+    while (stop < end && ws.simple_var[static_cast<std::size_t>(stop)] < 0) ++stop;
+    Index from = i;
+    if (stop - from == 1) {
+      if (stop < end) {
+        ++stop;
+      } else if (from > begin) {
+        --from;
+      }
+    }
+    row_blocks[static_cast<std::size_t>(at++)] = RowBlock{from, stop};
+    i = stop;
+  }
+  return at;
+}
+
+// out = A x on the rows of row_blocks[first, last): a single-variable row as its one product,
+// out_i = 0 + c_i x_sv, the bits the dense row gives (its other products add ±0 to sums that
+// start from +0, so the sum is c_i x_sv, or +0 where that is ±0), and each block of other rows
+// by one matrix-vector product. Eigen's row-major product computes a row the same way in
+// whichever block of rows it falls (SSE2: full packets, then the odd column), so those rows keep
+// their bits too. (With -march=native its last rows take half packets: there a row's bits may
+// move with the blocks.) On LexLS's 88-variable file 136 of the 209 rows are single-variable
+// (74 of the 112 above the last level, 62 of its 97); on a controller's, 45 of 294.
+void DualPath::rows_times_x(Index first, Index last, Vector& out) const {
+  const auto x = ws.x.head(ws.n);
+  for (Index b = first; b < last; ++b) {
+    const RowBlock block = row_blocks[static_cast<std::size_t>(b)];
+    if (block.stop < 0) {
+      const Index i = block.from;
+      out[i] = 0.0 + ws.simple_coef[i] * x[ws.simple_var[static_cast<std::size_t>(i)]];
+    } else {
+      out.segment(block.from, block.stop - block.from).noalias() =
+          ws.h->A.middleRows(block.from, block.stop - block.from) * x;
+    }
+  }
 }
 
 DualPath::Split DualPath::dual_project(Index p, double sign) {
@@ -733,7 +787,7 @@ bool DualPath::dual_refine(Index top_end) {
   double previous = kInfinity;
   bool converged = steps == 1;
   for (Index step = 0; step < steps; ++step) {
-    ws.dy.segment(top_end, count).noalias() = a_last * ws.x.head(ws.n);
+    rows_times_x(blocks_top, blocks_all, ws.dy);
     ws.dy.segment(top_end, count) -= ws.lo.segment(top_end, count);  // v = A_P x − b
     ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
     ws.g.head(ws.n) *= -1.0;
@@ -774,7 +828,7 @@ bool DualPath::dual_refine(Index top_end) {
   if (!converged) return false;
   // Every row at the final x, in one product: the checks below, and the result (dual_solve's
   // caller reads y).
-  ws.y.head(ws.m).noalias() = ws.h->A * ws.x.head(ws.n);
+  rows_times_x(0, blocks_all, ws.y);
   // Multipliers from x: T λ = J₁ᵀ (G x − c) = J₁ᵀ A_Pᵀ v.
   ws.dy.segment(top_end, count) = ws.y.segment(top_end, count) - ws.lo.segment(top_end, count);
   double dual_scale = 0.0;

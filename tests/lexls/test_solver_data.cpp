@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <span>
@@ -312,6 +313,38 @@ TEST(LexlsSolverData, ABlockDiagonalFactorKeepsFreshAnswers) {
     }
   }
   EXPECT_EQ(checked, 10);
+}
+
+// The dual path computes A x with each single-variable row as its one product and the other
+// rows by blocks (DualPath::rows_times_x), claimed to give every row's bits as the one product
+// of the whole A does. Checked against that product, computed here as write_result does off the
+// dual path: the violations of the last level's equalities (v = a·x − b, every bit of a·x) and of
+// every row, on LexLS's file (136 single-variable rows of 209) and on controller cycles (45 of 294).
+TEST(LexlsSolverData, TheDualPathsRowProductsAreTheWholeProducts) {
+  std::vector<std::string> files{"tests/data/lexls/walking_mpc_88vars_5levels.dat"};
+  for (const char* f : {"emergency-stop-010", "relaxed-collisions-020", "relaxed-all-030"}) {
+    files.push_back(std::string("tests/data/mpc-sequence/") + f + ".dat");
+  }
+  int compared = 0;
+  for (const auto& file : files) {
+    const LexlsProblem problem = read_lexls(::crowdwalk::testing::repository_path(file));
+    const Hierarchy& h = problem.hierarchy;
+    Solver solver;
+    std::vector<Result> results{solver.solve(h)};
+    if (problem.solution_guess.has_value() && problem.working_set.size() == static_cast<std::size_t>(h.num_rows())) {
+      results.push_back(solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set}));
+    }
+    for (const Result& r : results) {
+      ASSERT_TRUE(r.info.dual_path) << file;
+      const Vector y = h.A * r.x;
+      for (Index i = 0; i < h.num_rows(); ++i) {
+        const double v = y[i] - std::clamp(y[i], h.lower[i], h.upper[i]);
+        EXPECT_EQ(std::memcmp(&v, &r.violation[i], sizeof v), 0) << file << " row " << i << ": " << v << " vs " << r.violation[i];
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 5);
 }
 
 TEST(LexlsSolverData, ADeferrableStopCycleConvergesWarm) {
