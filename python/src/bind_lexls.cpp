@@ -184,6 +184,8 @@ py::dict info_dict(const lexls::Info& info) {
   d["least_norm_reverted"] = info.least_norm_reverted;
   d["dual_path"] = info.dual_path;
   d["dual_abandoned"] = info.dual_abandoned;
+  d["dual_probed"] = info.dual_probed;
+  d["dual_resumed"] = info.dual_resumed;
   d["dual_skipped"] = info.dual_skipped;
   d["levels_conflict"] = info.levels_conflict;
   d["warm_restarted"] = info.warm_restarted;

@@ -26,6 +26,8 @@ void Settings::validate() const {
                                            std::to_string(refactorization_period));
   require(warm_start_rounds >= 1, "lexls::Settings::warm_start_rounds: expected >= 1, got " +
                                       std::to_string(warm_start_rounds));
+  require(dual_probe_after >= 0, "lexls::Settings::dual_probe_after: expected >= 0, got " +
+                                     std::to_string(dual_probe_after));
 }
 
 }  // namespace crowdwalk::lexls

@@ -31,11 +31,19 @@ struct Solver::Impl {
   detail::Workspace ws;
   detail::DualPath dual{ws};
   detail::LevelSolver level{ws};
-  // WarmStart::expect_conflict's first attempt (Solver::attempt), and whether it gave up: set
-  // and read within one solve, never carried to the next.
-  bool probe = false, gave_up = false;
+  // A first attempt that gives up where its conflict is not there (Solver::attempt), and whether
+  // it gave up: set and read within one solve, never carried to the next. kLevelsAboveLast:
+  // WarmStart::expect_conflict's, which gives up before the last level when no level above it
+  // conflicts; kFirstLevel: the dual path's probe, which gives up after the first level when
+  // that level is not beyond the dual path's checks.
+  enum class Probe { kNone, kLevelsAboveLast, kFirstLevel };
+  Probe probe = Probe::kNone;
+  bool gave_up = false;
   // WarmStart::stop_at_conflict of the solve under way (Solver::attempt).
   bool stop_at_conflict = false;
+  // The dual path may pause for the probe of the first level (Solver::attempt): not when
+  // expect_conflict's first attempt has already solved it and found no conflict.
+  bool may_probe = true;
 
   // The dual path's buffers first: if the workspace's then fail, the larger ones are harmless.
   void reserve(Index n, Index m, Index levels) {
@@ -265,8 +273,10 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   prepare_rows(ws, hierarchy);
   ws.start(x0);  // the bounds, which dual_eligible reads
   const bool dual_applies = settings_.dual_path && impl_->dual.dual_eligible();
-  impl_->probe = impl_->gave_up = false;
+  impl_->probe = Impl::Probe::kNone;
+  impl_->gave_up = false;
   impl_->stop_at_conflict = stop_at_conflict;
+  impl_->may_probe = true;
 
   // Skipping the dual path (doc/solver.md): when the caller expects the rows above the last
   // level to conflict (a stop's alarmed cycles, the horizons a deferrable stop's scan rejects,
@@ -286,9 +296,9 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   Index spent = 0;
   bool done = false;
   if (dual_applies && expect_conflict) {
-    impl_->probe = true;
+    impl_->probe = Impl::Probe::kLevelsAboveLast;
     status = attempt(hierarchy, x0, guess, /*with_dual=*/false);
-    impl_->probe = false;
+    impl_->probe = Impl::Probe::kNone;
     if (!impl_->gave_up && status == Status::kSolved &&
         (ws.info.levels_conflict || first_level_beyond_checks(ws, hierarchy, result_.level_violation_sq[0]))) {
       ws.info.dual_skipped = true;
@@ -296,6 +306,7 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
     } else {
       spent = ws.info.iterations;
       ws.start(x0);
+      impl_->may_probe = false;  // the probe below would repeat the attempt just made
     }
   }
   if (!done) status = attempt(hierarchy, x0, guess, dual_applies);
@@ -310,8 +321,10 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
 // One attempt at a solve from the state ws.start(x0) left: the dual path when `with_dual`, else
 // (or when it is abandoned) level by level with the warm start's cold restart, then the
 // least-norm stage and the result (result_, and ws.info but for its status and time). As
-// expect_conflict's first attempt (impl_->probe), it stops before the last level when no level
-// above it conflicts, sets impl_->gave_up and leaves the result unwritten.
+// expect_conflict's first attempt (impl_->probe kLevelsAboveLast), it stops before the last level
+// when no level above it conflicts; as the dual path's probe (kFirstLevel, from this function's
+// own dual stage), after the first level when that level is not beyond the dual path's checks;
+// either sets impl_->gave_up and leaves the result unwritten.
 Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector>* x0,
                        std::span<const RowState> guess, bool with_dual) {
   detail::Workspace& ws = impl_->ws;
@@ -331,8 +344,56 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
   Status status = Status::kSolved;
   Index level = 0;
   bool skip_least_norm = false;  // some level's optimum is unique: nothing left to choose
+  Index probe_spent = 0;         // iterations of a probe that found no conflict (counted at the end)
   if (with_dual) {
-    if (impl_->dual.dual_solve(guess)) {
+    using Outcome = detail::DualPath::Outcome;
+    // The probe proves a conflict of the first level only: it is made where that level is the
+    // only one above the last (Hierarchy 1). With levels between (Hierarchies 2 and 3, whose
+    // conflicts are in the collision levels below F) it would cost F's solve and give up.
+    const Index pause_after = impl_->may_probe && levels == 2 ? settings_.dual_probe_after : 0;
+    Outcome outcome = impl_->dual.dual_solve(guess, pause_after);
+    // The first level at risk: a probe can be kept only where the first level's optimum is
+    // beyond the checks, and the dual path's x (the paused one) bounds that optimum from above.
+    // Where x holds the first level within them, the probe would give up: the path goes on at once.
+    if (outcome == Outcome::kPaused && !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
+      outcome = impl_->dual.dual_resume();
+    }
+    if (outcome == Outcome::kPaused) {
+      // Probing the first level (doc/solver.md, "Probing the first level"): the dual path has
+      // spent dual_probe_after iterations without an answer, where a conflict of the rows above
+      // the last is likely (the path proves one only at its end, by a row that cannot join).
+      // The first level is solved level by level now, from the same start and with the same
+      // budgets as the fallback after an abandoned path. If its optimum is beyond the dual
+      // path's final checks (first_level_beyond_checks: no x holds its rows within their
+      // tolerances), the dual path could not have passed them: it would have been abandoned,
+      // and the probe, which then goes on to the last level, is the fallback's solve, bit for
+      // bit. Else the probe gives up after the first level and the dual path resumes where it
+      // paused; the probe's iterations are only counted. (Only the first level's optimum is
+      // such a proof: a lower level's is taken with the levels above frozen at the level-by-
+      // level method's optima, and on random hierarchies that method has found a lower level
+      // in conflict where the dual path solved every level at once.)
+      const Info paused = ws.info;
+      impl_->probe = Impl::Probe::kFirstLevel;
+      impl_->gave_up = false;
+      ws.start(x0);
+      const Status probed = attempt(hierarchy, x0, guess, /*with_dual=*/false);
+      impl_->probe = Impl::Probe::kNone;
+      if (!impl_->gave_up && probed == Status::kSolved &&
+          first_level_beyond_checks(ws, hierarchy, result_.level_violation_sq[0])) {
+        ws.info.dual_abandoned = ws.info.dual_probed = true;
+        ws.info.iterations += paused.iterations;
+        ws.info.factorization_updates += paused.factorization_updates;
+        ws.info.refactorizations += paused.refactorizations;
+        ws.info.dual_factor_kept = paused.dual_factor_kept;
+        ws.info.dual_joins_kept = paused.dual_joins_kept;
+        return probed;
+      }
+      probe_spent = ws.info.iterations;
+      ws.start(x0);
+      outcome = impl_->dual.dual_resume();  // ws.info and the limit as they were at the pause
+      ws.info.dual_probed = ws.info.dual_resumed = true;
+    }
+    if (outcome == Outcome::kSolved) {
       // x is the optimum of every level at once, unique (G is positive definite).
       ws.info.dual_path = true;
       ws.info.levels_with_freedom = levels;
@@ -349,9 +410,15 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
   }
   for (;;) {  // twice at most: warm, then cold when the warm start gave up
     for (; level < levels && status == Status::kSolved; ++level) {
-      if (impl_->probe && level + 1 == levels && !levels_above_last_conflict(ws, hierarchy) &&
+      if (impl_->probe == Impl::Probe::kLevelsAboveLast && level + 1 == levels &&
+          !levels_above_last_conflict(ws, hierarchy) &&
           !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
         impl_->gave_up = true;  // the expected conflict is not there: the caller starts again, dual path first
+        return status;
+      }
+      if (impl_->probe == Impl::Probe::kFirstLevel && level == 1 &&
+          !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
+        impl_->gave_up = true;  // the first level is not beyond the checks: the dual path resumes
         return status;
       }
       const Index begin = hierarchy.level_begin(level), end = hierarchy.level_end(level);
@@ -423,6 +490,7 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
   // 1e154) is not an answer: the solve did not succeed, whatever the levels said.
   if (status == Status::kSolved && !result_.level_violation_sq.allFinite()) status = Status::kNumericalFailure;
   ws.info.levels_conflict = status == Status::kSolved && levels_conflict(ws, hierarchy, result_);
+  ws.info.iterations += probe_spent;  // counted, after the attempt's own limits
   return status;
 }
 

@@ -1,6 +1,7 @@
 // The dual path (doc/solver.md, "The dual path"): Goldfarb-Idnani on the last level under every row above.
 #include "solver_dual.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "solver_hard_set.hpp"
@@ -62,6 +63,12 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   decltype(gram_cols) cols(cap_m, cap_n);
   RowMatrix vals(cap_m, cap_n);
   std::vector<Index> count(static_cast<std::size_t>(cap_m)), valid(static_cast<std::size_t>(cap_m));
+  Paused pause;
+  pause.q.resize(cap_n, cap_n);
+  pause.t.resize(cap_n, cap_n);
+  pause.x.resize(cap_n);
+  pause.status.resize(static_cast<std::size_t>(cap_m));
+  pause.active_row.resize(static_cast<std::size_t>(cap_n));
   // The kept factors survive a change of capacity that still holds them (their values are
   // copied; the answer does not depend on where they are stored).
   const bool keep = chol_n > 0 && chol_n <= cap_n && chol_rows <= cap_m;
@@ -90,6 +97,7 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   gram_vals.swap(vals);
   gram_count.swap(count);
   gram_valid.swap(valid);
+  std::swap(paused, pause);
   join_count = 0;  // the joins are not kept across a change of capacity
   gram_rows = 0;   // nor the gathered nonzeros
   if (!keep) {
@@ -318,11 +326,13 @@ void DualPath::dual_gram(Index begin, Index lead) {
   }
 }
 
-// The dual active-set method on the QP above. True when x is its solution and passed
-// dual_refine's checks; false when the path is abandoned (the caller restarts).
-bool DualPath::dual_solve(std::span<const RowState> guess) {
+// The dual active-set method on the QP above: the factor, the equalities above P, the
+// guess's rows, then the iterations (dual_iterate). kSolved when x is its solution and passed
+// dual_refine's checks; kAbandoned when the path is abandoned (the caller restarts); kPaused
+// after pause_after iterations (pause_after > 0), for dual_resume.
+DualPath::Outcome DualPath::dual_solve(std::span<const RowState> guess, Index pause_after) {
   const Index top_end = ws.h->level_begin(ws.levels - 1);  // rows [0, top_end) are the constraints
-  if (!dual_factor(top_end)) return false;
+  if (!dual_factor(top_end)) return Outcome::kAbandoned;
   // The previous solve's joins can be reused while they match (dual_join): only on the same J₀.
   join_replay = join_count > 0 && factor_unchanged && join_n == ws.n &&
                 join_rank_tolerance == ws.settings->rank_tolerance;
@@ -357,14 +367,57 @@ bool DualPath::dual_solve(std::span<const RowState> guess) {
     point_pending = false;
     for (Index i = 0; i < top_end; ++i) {
       if (ws.status[static_cast<std::size_t>(i)] != Row::kImplicitEquality) continue;
-      if (!(std::abs(ws.row_dot(i, ws.x) - ws.lo[i]) <= ws.feas_tol(i))) return false;
+      if (!(std::abs(ws.row_dot(i, ws.x) - ws.lo[i]) <= ws.feas_tol(i))) return Outcome::kAbandoned;
     }
   }
   if (!guess.empty()) {
-    if (!dual_seed(top_end, guess, point_pending)) return false;
+    if (!dual_seed(top_end, guess, point_pending)) return Outcome::kAbandoned;
   } else if (point_pending) {
     dual_point();
   }
+  listed_count = 0;
+  paused.p = -1;
+  return dual_iterate(pause_after);
+}
+
+// A paused run goes on (dual_solve's iterations): the state dual_iterate kept, back in the
+// workspace, bit for bit. Q's columns beyond k and T outside its leading k × k block are not
+// read by the path (dual_project, dual_append, hard_remove with R invalid, dual_point and
+// dual_refine use Q̂₁ and T only), so they need not be kept; nor y (the next full pass and
+// dual_refine compute it), nor the scratch vectors (written before they are read).
+DualPath::Outcome DualPath::dual_resume() {
+  pause_copy(/*to_paused=*/false);
+  ws.q_identity = false;
+  return dual_iterate(0);
+}
+
+// What the path reads on, between the workspace and the paused run's buffers: into them at the
+// pause (to_paused), back at dual_resume. One list for both directions.
+void DualPath::pause_copy(bool to_paused) {
+  const auto copy = [to_paused](auto&& work, auto&& kept) {
+    if (to_paused) {
+      kept = work;
+    } else {
+      work = kept;
+    }
+  };
+  copy(ws.k, paused.k);
+  const Index n = ws.n, k = ws.k;
+  copy(ws.Q.topLeftCorner(n, k), paused.q.topLeftCorner(n, k));
+  copy(ws.T.topLeftCorner(k, k), paused.t.topLeftCorner(k, k));
+  copy(ws.x.head(n), paused.x.head(n));
+  for (Index i = 0; i < ws.m; ++i) copy(ws.status[static_cast<std::size_t>(i)], paused.status[static_cast<std::size_t>(i)]);
+  for (Index c = 0; c < k; ++c) {
+    copy(ws.active_row[static_cast<std::size_t>(c)], paused.active_row[static_cast<std::size_t>(c)]);
+  }
+  copy(ws.updates_since_refactor, paused.updates_since_refactor);
+  copy(ws.iteration_limit, paused.iteration_limit);
+  copy(ws.info, paused.info);
+}
+
+// The dual path's iterations (dual_solve), from the state the seeding left or a paused run's.
+DualPath::Outcome DualPath::dual_iterate(Index pause_after) {
+  const Index top_end = ws.h->level_begin(ws.levels - 1);
   // The iterations: a violated row joins (dual_add) until none is left. Partial pricing: a pass
   // over every row (a fresh A x) lists the rows violated there, and the next rows to join are
   // taken from that list, the most violated of them by distance (violation / ‖a_i‖) at the
@@ -374,47 +427,62 @@ bool DualPath::dual_solve(std::span<const RowState> guess) {
   // the dual objective), so the answer is the same QP solution; what the list saves is a pass
   // A x over all rows for every row that joins (they were the largest single cost of the
   // controller's warm starts, which add ~10 rows after the guess).
-  Index listed = 0;
   for (;;) {
-    if (ws.info.iterations >= ws.iteration_limit) return false;
+    if (ws.info.iterations >= ws.iteration_limit) return Outcome::kAbandoned;
     Index p = -1;
     bool upper = false;
-    double worst = 0.0;
-    const auto consider = [&](Index i, double yi) {
-      const double below = ws.lo[i] - yi, above = yi - ws.up[i];
-      const double v = std::max(below, above);
-      if (!(v > ws.feas_tol(i))) return false;
-      const double distance = v / ws.row_norm[i];
-      if (distance > worst) {
-        worst = distance;
-        p = i;
-        upper = above > below;
-      }
-      return true;
-    };
-    Index kept = 0;
-    for (Index c = 0; c < listed; ++c) {  // the listed rows still inactive and violated stay listed
-      const Index i = dual_listed[static_cast<std::size_t>(c)];
-      if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
-      if (consider(i, ws.row_dot(i, ws.x))) dual_listed[static_cast<std::size_t>(kept++)] = i;
-    }
-    listed = kept;
-    if (p < 0) {  // a full pass, from a fresh A x
-      listed = 0;
-      ws.y.head(top_end).noalias() = ws.h->A.topRows(top_end) * ws.x.head(ws.n);
-      for (Index i = 0; i < top_end; ++i) {
+    if (paused.p >= 0) {  // resumed: the row chosen before the pause
+      p = paused.p;
+      upper = paused.upper;
+      paused.p = -1;
+    } else {
+      double worst = 0.0;
+      const auto consider = [&](Index i, double yi) {
+        const double below = ws.lo[i] - yi, above = yi - ws.up[i];
+        const double v = std::max(below, above);
+        if (!(v > ws.feas_tol(i))) return false;
+        const double distance = v / ws.row_norm[i];
+        if (distance > worst) {
+          worst = distance;
+          p = i;
+          upper = above > below;
+        }
+        return true;
+      };
+      Index kept = 0;
+      for (Index c = 0; c < listed_count; ++c) {  // the listed rows still inactive and violated stay listed
+        const Index i = dual_listed[static_cast<std::size_t>(c)];
         if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
-        if (!consider(i, ws.y[i])) continue;
-        if (!(ws.row_norm[i] > 0.0)) return false;  // a zero row whose bounds exclude 0
-        dual_listed[static_cast<std::size_t>(listed++)] = i;
+        if (consider(i, ws.row_dot(i, ws.x))) dual_listed[static_cast<std::size_t>(kept++)] = i;
       }
-      if (p < 0) break;
+      listed_count = kept;
+      if (p < 0) {  // a full pass, from a fresh A x
+        listed_count = 0;
+        ws.y.head(top_end).noalias() = ws.h->A.topRows(top_end) * ws.x.head(ws.n);
+        for (Index i = 0; i < top_end; ++i) {
+          if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+          if (!consider(i, ws.y[i])) continue;
+          if (!(ws.row_norm[i] > 0.0)) return Outcome::kAbandoned;  // a zero row whose bounds exclude 0
+          dual_listed[static_cast<std::size_t>(listed_count++)] = i;
+        }
+        if (p < 0) break;
+      }
+      if (pause_after > 0 && ws.info.iterations >= pause_after) {
+        // Paused with a violated row chosen to join (a run whose last pass finds none ends
+        // without a pause): everything the rest of the run reads is kept for dual_resume, the
+        // chosen row too; the listed rows and their count are the path's own, which the
+        // caller's probe does not touch.
+        paused.p = p;
+        paused.upper = upper;
+        pause_copy(/*to_paused=*/true);
+        return Outcome::kPaused;
+      }
     }
     const Index before = ws.info.iterations;
-    if (!dual_add(p, upper ? -1.0 : 1.0, upper ? -ws.up[p] : ws.lo[p])) return false;
-    if (ws.info.iterations - before > 1) listed = 0;  // an active row left on the way: a full pass
+    if (!dual_add(p, upper ? -1.0 : 1.0, upper ? -ws.up[p] : ws.lo[p])) return Outcome::kAbandoned;
+    if (ws.info.iterations - before > 1) listed_count = 0;  // an active row left on the way: a full pass
   }
-  return dual_refine(top_end);
+  return dual_refine(top_end) ? Outcome::kSolved : Outcome::kAbandoned;
 }
 
 DualPath::Split DualPath::dual_project(Index p, double sign) {

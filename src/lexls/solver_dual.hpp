@@ -28,9 +28,20 @@ class DualPath {
   }
   // The last level qualifies: all equality rows, at least n of them (the Gram matrix's rank).
   [[nodiscard]] bool dual_eligible() const;
-  // The dual active-set method. True when x is the QP's solution and passed the final checks
-  // (then y = A x at that x); false when the path is abandoned (the caller restarts).
-  bool dual_solve(std::span<const RowState> guess);
+  // How a run of the dual path ended: x is the QP's solution and passed the final checks (then
+  // y = A x at that x); the path is abandoned (the caller restarts level by level); or it is
+  // paused (dual_pause_after below), its state kept for dual_resume.
+  enum class Outcome { kSolved, kAbandoned, kPaused };
+  // The dual active-set method. With pause_after > 0, the run pauses at the first choice of a
+  // violated row to join once it has spent pause_after iterations (Settings::dual_probe_after;
+  // the caller probes the first level, doc/solver.md "Probing the first level").
+  Outcome dual_solve(std::span<const RowState> guess, Index pause_after);
+  // Goes on with a paused run exactly where it paused: x, the active set, Q̂₁, T, the
+  // multipliers, the listed rows, the row chosen to join, the counters (ws.info) and the
+  // iteration limit as they were, so that the rest of the run is bitwise that of a run never
+  // paused. A caller that used the workspace meanwhile has called ws.start since (the
+  // hierarchy's own bounds).
+  Outcome dual_resume();
 
  private:
   bool dual_factor(Index begin);
@@ -66,6 +77,24 @@ class DualPath {
   [[nodiscard]] double dual_sign(Index c) const;
   [[nodiscard]] double dual_bound(Index c) const;
   bool dual_refine(Index top_end);
+  Outcome dual_iterate(Index pause_after);
+  void pause_copy(bool to_paused);
+
+  // A paused run's state (dual_iterate, dual_resume): what of the workspace the dual path reads
+  // on, which the probe's level-by-level solve overwrites. Sized by reserve (no allocation in a
+  // solve).
+  struct Paused {
+    Matrix q, t;                    // (n × n) each: Q̂₁ (the first k columns of ws.Q) and T
+    Vector x;                       // (n)
+    std::vector<Row> status;        // (m)
+    std::vector<Index> active_row;  // (n)
+    Index p = -1;                   // the row chosen to join next (-1: none pending)
+    bool upper = false;             // at its upper bound
+    Index k = 0, updates_since_refactor = 0, iteration_limit = 0;
+    Info info;                      // the run's counters so far
+  };
+  Paused paused;
+  Index listed_count = 0;          // rows of dual_listed valid (dual_iterate's partial pricing)
 
   Workspace& ws;
   Vector dual_c, dual_lambda, dual_r;  // (n) each: c = A_Pᵀ b_P, multipliers (one per column

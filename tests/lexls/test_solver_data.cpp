@@ -416,7 +416,7 @@ TEST(LexlsSolverData, ASlideThatEndsIsNotGivenUp) {
 // Result; where the first level is beyond the dual path's checks the hinted solve skips it.
 TEST(LexlsSolverData, TheConflictHintChangesTheWorkNotTheAnswer) {
   for (const char* name : {"deferrable-stop-cycle.dat", "deferrable-stop-candidate.dat", "hierarchy2-vertex.dat",
-                           "hierarchy2-rounding.dat", "hierarchy3-slide.dat"}) {
+                           "hierarchy2-rounding.dat", "hierarchy3-slide.dat", "stop-first-alarm.dat"}) {
     SCOPED_TRACE(name);
     const LexlsProblem problem = tail_problem(name);
     const Hierarchy& h = problem.hierarchy;
@@ -436,6 +436,38 @@ TEST(LexlsSolverData, TheConflictHintChangesTheWorkNotTheAnswer) {
                 static_cast<long>(warm.info.iterations), static_cast<long>(warm_hinted.info.iterations),
                 static_cast<long>(cold.info.iterations), static_cast<long>(cold_hinted.info.iterations));
   }
+}
+
+// The probe of the first level (doc/solver.md, "Probing the first level") on an emergency stop's
+// first alarmed cycle (tests/data/tail/stop-first-alarm.dat: Hierarchy 1, one level above the
+// last, which conflicts; the controller gives no hint, its previous answer being the dual
+// path's): the dual path pauses after Settings::dual_probe_after iterations, the first level's
+// optimum is beyond its checks, and the probe's level-by-level solve is the answer: bitwise the
+// answer of a path never paused (the abandoned path's fallback), in fewer iterations. With the
+// hint, there is no probe (the first attempt has solved the first level) and the same answer.
+// The answer is certified by the interior-point oracle.
+TEST(LexlsSolverData, TheProbeEndsTheStopsFirstAlarmedCycleEarlier) {
+  const LexlsProblem problem = tail_problem("stop-first-alarm.dat");
+  const Hierarchy& h = problem.hierarchy;
+  const WarmStart warm{*problem.solution_guess, problem.working_set};
+  Settings never;
+  never.dual_probe_after = 0;
+  Solver unpaused(never), probing, hinted;
+  const Result reference = unpaused.solve(h, warm);
+  const Result& r = probing.solve(h, warm);
+  ASSERT_EQ(r.info.status, Status::kSolved);
+  EXPECT_TRUE(reference.info.dual_abandoned && reference.info.levels_conflict);
+  EXPECT_TRUE(r.info.dual_probed && !r.info.dual_resumed && r.info.dual_abandoned);
+  EXPECT_TRUE(testing::bitwise_equal(reference, r));
+  EXPECT_EQ(reference.violation, r.violation);
+  EXPECT_LT(r.info.iterations, reference.info.iterations);
+  const Result& with_hint = hinted.solve(h, WarmStart{*problem.solution_guess, problem.working_set, true});
+  EXPECT_TRUE(with_hint.info.dual_skipped && !with_hint.info.dual_probed);
+  EXPECT_TRUE(testing::bitwise_equal(reference, with_hint));
+  expect_lexicographically_optimal(h, r.x);
+  std::printf("[tail, probe] stop-first-alarm.dat: %ld iterations never paused, %ld with the probe, %ld with the hint\n",
+              static_cast<long>(reference.info.iterations), static_cast<long>(r.info.iterations),
+              static_cast<long>(with_hint.info.iterations));
 }
 
 // A Hierarchy 2 of paper-tables-dmax06 (tests/data/tail/README.md) whose level F ends at

@@ -36,6 +36,7 @@ constexpr std::uint64_t kFeasibleStream = 2101;
 constexpr std::uint64_t kConflictStream = 2102;
 constexpr std::uint64_t kWarmStream = 2103;
 constexpr std::uint64_t kKeptStream = 2104;
+constexpr std::uint64_t kFirstLevelStream = 2105;
 constexpr double inf = kInfinity;
 
 Settings without_dual() {
@@ -416,6 +417,100 @@ TEST(LexlsSolverDual, StoppingAtAConflictKeepsTheLevelsAboveIt) {
   EXPECT_LT(stop_iterations, full_iterations);
   std::printf("[dual, stop at conflict] %d warm starts stopped at a conflicting level: %ld iterations, %ld in full\n",
               stopped, stop_iterations, full_iterations);
+}
+
+// The controller's stops' shape (Hierarchy 1, {F, C, S_N} then {O}): one random level above the
+// last, which conflicts for most seeds (its bounds drawn away from a reference point), or
+// planted feasible for every fourth seed; the last level is appended as in `family`.
+template <class F>
+void for_each_first_level_problem(F&& f) {
+  const std::uint64_t count = seed_count(120);
+  for (std::uint64_t seed = 0; seed < count; ++seed) {
+    Random rng(derive_seed(kFirstLevelStream, seed));
+    auto spec = seed % 2 == 0 ? testing::small_spec() : testing::large_spec();
+    spec.min_levels = spec.max_levels = 1;
+    spec.p_empty_level = 0.0;
+    spec.min_rows_per_level = std::max<Index>(spec.min_rows_per_level, 2);
+    if (seed % 2 == 1) spec.max_rows_per_level = 3 * spec.max_variables;
+    const Hierarchy prefix =
+        seed % 4 == 3 ? testing::planted_feasible(rng, spec).hierarchy : testing::random_hierarchy(rng, spec);
+    const Index n = prefix.num_variables();
+    const Index rows = n + static_cast<Index>(rng.uniform() * static_cast<double>(n + 1));
+    f(testing::append_equality_level(rng, prefix, rows), "first-level stream seed " + std::to_string(seed));
+  }
+}
+
+// Settings::dual_probe_after (doc/solver.md, "Probing the first level"): the dual path
+// paused after a few iterations, the levels above the last solved level by level, and then
+// either that solve kept (a conflict: the fallback's own answer) or the dual path resumed where
+// it paused. Either way the Result must be bitwise the one of a path never paused (0), with the
+// same status, method and flags; a probe that is kept has spent no more iterations than the
+// abandoned path and its fallback. Small thresholds (1, 3, 10) pause nearly every dual solve,
+// the ones the path completes too, so that the resumed runs are exercised as much as the kept
+// probes. The stops' shape (one level above the last: the probe is kept where it conflicts) and
+// the conflicting and warm-start families (more levels above the last: never paused, the same
+// Result and work), cold, warm from the cold solution and from every row active (which stalls
+// into the cold restart), and with stop_at_conflict.
+TEST(LexlsSolverDual, AProbeOfTheFirstLevelChangesTheWorkNotTheAnswer) {
+  Settings never;
+  never.dual_probe_after = 0;
+  Solver cold_solver(never), reference(never);
+  int kept = 0, resumed_solved = 0, resumed_abandoned = 0, failures = 0;
+  long reference_iterations = 0, probed_iterations = 0;
+  for (const Index after : {Index{1}, Index{3}, Index{10}, Settings{}.dual_probe_after}) {
+    Settings settings;
+    settings.dual_probe_after = after;
+    Solver probing(settings);
+    const auto each = [&](const Hierarchy& h, const std::string& label) {
+      const Result cold = cold_solver.solve(h);
+      const std::vector<RowState> all_active = every_bounded_row_active(h);
+      const auto check = [&](const Result& r, const Result& s, const std::string& what) {
+        std::string errors;
+        if (!bitwise_equal(r, s) || r.violation != s.violation || r.info.status != s.info.status) {
+          errors += "the probe changed the answer\n";
+        }
+        if (r.info.dual_path != s.info.dual_path || r.info.dual_abandoned != s.info.dual_abandoned ||
+            r.info.levels_conflict != s.info.levels_conflict || r.info.warm_restarted != s.info.warm_restarted ||
+            r.info.stopped_at_level != s.info.stopped_at_level || r.info.dual_probed || r.info.dual_resumed) {
+          errors += "the flags differ\n";
+        }
+        const bool probe_kept = s.info.dual_probed && !s.info.dual_resumed;
+        if (probe_kept && (!s.info.dual_abandoned || s.info.iterations > r.info.iterations)) {
+          errors += "a kept probe: not abandoned, or more iterations than the abandoned path and its fallback\n";
+        }
+        if (s.info.dual_resumed && !s.info.dual_probed) errors += "resumed without a probe\n";
+        if (h.num_levels() != 2 && (s.info.dual_probed || s.info.iterations != r.info.iterations)) {
+          errors += "probed with more than one level above the last\n";
+        }
+        if (!errors.empty() && ++failures <= 5) ADD_FAILURE() << what << ": " << errors << dump(h);
+        if (probe_kept) {
+          ++kept;
+        } else if (s.info.dual_resumed) {
+          ++(s.info.dual_path ? resumed_solved : resumed_abandoned);
+        }
+        reference_iterations += r.info.iterations;
+        probed_iterations += s.info.iterations;
+      };
+      const std::string at = label + ", probe after " + std::to_string(after);
+      check(reference.solve(h), probing.solve(h), at + " (cold)");
+      for (const std::span<const RowState> guess : {std::span<const RowState>(cold.working_set),
+                                                    std::span<const RowState>(all_active)}) {
+        const std::string what = at + (guess.data() == all_active.data() ? " (every row active)" : " (cold solution)");
+        for (const bool stop : {false, true}) {
+          const Result r = reference.solve(h, WarmStart{cold.x, guess, false, stop});
+          check(r, probing.solve(h, WarmStart{cold.x, guess, false, stop}), what + (stop ? " (stop_at_conflict)" : ""));
+        }
+      }
+    };
+    for_each_hint_problem(each);
+    for_each_first_level_problem(each);
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(kept, 0);
+  EXPECT_GT(resumed_solved, 0);
+  std::printf("[dual, probe] %d probes kept (a conflict), %d resumed and solved by the dual path, %d resumed and "
+              "abandoned; iterations %ld never paused, %ld probed\n",
+              kept, resumed_solved, resumed_abandoned, reference_iterations, probed_iterations);
 }
 
 // The leading columns in which two hierarchies' last levels agree bit for bit (0 when their

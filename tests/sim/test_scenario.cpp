@@ -115,7 +115,7 @@ TEST(Scenario, UnknownKeysAreErrors) {
   EXPECT_EQ(error_of("controller:\n  solver:\n    tolerance: 1\n"),
             "test.yaml: unknown key 'controller.solver.tolerance' (expected one of: feasibility_tolerance, "
             "dual_tolerance, rank_tolerance, step_regularization, least_norm, iteration_limit_per_row, "
-            "degenerate_steps_before_bland, refactorization_period, warm_start_rounds, dual_path)");
+            "degenerate_steps_before_bland, refactorization_period, warm_start_rounds, dual_path, dual_probe_after)");
   EXPECT_EQ(error_of("simulation:\n  reference_velocity:\n    - {time: 0, velocity: [0.5, 0], speed: 1}\n"),
             "test.yaml: unknown key 'simulation.reference_velocity[0].speed' (expected one of: time, velocity, "
             "interpolation)");
@@ -179,7 +179,7 @@ TEST(Scenario, JsonListsEveryField) {
   const Scenario s = parse_scenario("simulation:\n  seed: 5\n", "x.yaml");
   const auto j = nlohmann::json::parse(scenario_to_json(s));
   EXPECT_EQ(j["robot"].size(), 11u);
-  EXPECT_EQ(j["controller"]["solver"].size(), 10u);
+  EXPECT_EQ(j["controller"]["solver"].size(), 11u);
   EXPECT_EQ(j["simulation"]["seed"], 5);
   EXPECT_EQ(j["controller"]["warm_start"], "shifted_working_set");
   EXPECT_EQ(j["controller"]["reference_velocity"][0], 0.5);

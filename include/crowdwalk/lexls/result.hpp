@@ -38,6 +38,8 @@ struct Info {
   bool dual_path = false;            ///< solved by the dual path: one QP for the last level under all the rows above (Settings::dual_path)
   bool dual_abandoned = false;       ///< the dual path was tried and given up (the rows above conflict, or a check failed); solved level by level
   bool warm_restarted = false;       ///< the warm start had not converged within 2 (m + n) iterations, or cycled, and the solve restarted cold (doc/solver.md, "Warm start")
+  bool dual_probed = false;          ///< the dual path was paused after Settings::dual_probe_after iterations and the first level solved level by level (doc/solver.md, "Probing the first level"); without dual_resumed that solve is the answer (its first level beyond the dual path's checks; dual_abandoned too)
+  bool dual_resumed = false;         ///< after the probe the dual path resumed where it paused (the first level was not beyond its checks)
   bool dual_skipped = false;         ///< the dual path was not tried: WarmStart::expect_conflict, and the level-by-level answer has levels_conflict or a first level whose ‖v‖² is above 10² × its rows' Σ (feasibility tolerance × ‖a_i‖)² (either way the dual path could not have passed its checks)
   bool levels_conflict = false;      ///< some level above the last is clearly unsatisfiable at the answer (‖v_j‖² above (1e4)² Σ (feasibility tolerance × ‖a_i‖)² over its rows): the rows above the last conflict, and the dual path cannot solve this hierarchy
   Index stopped_at_level = -1;       ///< WarmStart::stop_at_conflict: the level the solve stopped after (it conflicts; the levels below it are evaluated at x, not solved); -1: not stopped

@@ -49,6 +49,14 @@ struct Settings {
   /// the method proves it, and the hierarchy is solved level by level as without this setting
   /// (Info::dual_path, Info::dual_abandoned say which happened).
   bool dual_path = true;
+  /// The dual path's probe of the first level, where it is the only level above the last
+  /// (doc/solver.md, "Probing the first level"): after this many iterations of the dual path
+  /// without an answer, it is paused and the first level solved level by level from the same
+  /// start, as the fallback after an abandoned path would solve it. If that level's optimum is
+  /// beyond the dual path's final checks, that solve goes on and is the answer (the one the
+  /// abandoned dual path falls back to, bit for bit); else the dual path resumes exactly where
+  /// it paused. The answer never depends on it, only the work does. 0: never paused.
+  Index dual_probe_after = 40;
 
   /// Calls f(name, field) for every field, in declaration order (drives files, CLI, printing).
   template <class F>
@@ -63,6 +71,7 @@ struct Settings {
     f("refactorization_period", refactorization_period);
     f("warm_start_rounds", warm_start_rounds);
     f("dual_path", dual_path);
+    f("dual_probe_after", dual_probe_after);
   }
 
   /// Throws crowdwalk::InvalidInput naming the field when a value is out of its range.
