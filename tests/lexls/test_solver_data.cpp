@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <span>
@@ -281,6 +282,71 @@ void expect_warm_within_budget(Solver& solver, const LexlsProblem& problem, cons
 // the level-by-level method does less work warm than cold. That is compared with the dual path
 // off (Settings::dual_path): with it, both totals hold the abandoned dual attempt (this
 // hierarchy's level 1 conflicts), whose iterations are the dual path's, not what this tests.
+// LexLS's file has a block diagonal G (36 of its 88 rows diagonal or zero), so J₀ = L⁻ᵀ is
+// sparse (554 nonzeros of 3 916) and the dual path computes its columns, and a row's ũ, on the
+// rows and columns that can be nonzero (DualPath::dual_factor, chol_jfirst / chol_jlast, and the
+// nonzeros of L's rows listed by cholesky_lower). A Solver that keeps its factors through a
+// change that fills J₀ (the last level's rows coupled to the variables it does not touch) and
+// back again (the kept columns then hold entries the new support does not have) must give each
+// answer bitwise as a fresh Solver does: the stored support is cleared where it shrinks.
+TEST(LexlsSolverData, ABlockDiagonalFactorKeepsFreshAnswers) {
+  const LexlsProblem problem = read_lexls(::crowdwalk::testing::repository_path("tests/data/lexls/walking_mpc_88vars_5levels.dat"));
+  const Hierarchy& h = problem.hierarchy;
+  ASSERT_TRUE(problem.solution_guess.has_value());
+  const WarmStart guess{*problem.solution_guess, problem.working_set};
+  Hierarchy coupled = h;  // every general row of the last level also touches one of x37..x50
+  const Index last = h.level_begin(h.num_levels() - 1);
+  for (Index i = last; i < h.num_rows(); ++i) {
+    if ((h.A.row(i).array() != 0.0).count() > 1) coupled.A(i, 36 + (i - last) % 14) = 0.01 * static_cast<double>(1 + (i - last) % 5);
+  }
+  Solver carried;
+  int checked = 0;
+  for (const Hierarchy* step : std::vector<const Hierarchy*>{&h, &coupled, &h, &coupled, &h}) {
+    for (const bool warm : {true, false}) {
+      const Result r = warm ? carried.solve(*step, guess) : carried.solve(*step);
+      Solver fresh;
+      const Result& f = warm ? fresh.solve(*step, guess) : fresh.solve(*step);
+      EXPECT_TRUE(testing::bitwise_equal(r, f)) << "solve " << checked << (warm ? " (warm)" : " (cold)");
+      EXPECT_EQ(r.info.iterations, f.info.iterations) << "solve " << checked;
+      EXPECT_TRUE(r.info.dual_path) << "solve " << checked;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 10);
+}
+
+// The dual path computes A x with each single-variable row as its one product and the other
+// rows by blocks (DualPath::rows_times_x), claimed to give every row's bits as the one product
+// of the whole A does. Checked against that product, computed here as write_result does off the
+// dual path: the violations of the last level's equalities (v = a·x − b, every bit of a·x) and of
+// every row, on LexLS's file (136 single-variable rows of 209) and on controller cycles (45 of 294).
+TEST(LexlsSolverData, TheDualPathsRowProductsAreTheWholeProducts) {
+  std::vector<std::string> files{"tests/data/lexls/walking_mpc_88vars_5levels.dat"};
+  for (const char* f : {"emergency-stop-010", "relaxed-collisions-020", "relaxed-all-030"}) {
+    files.push_back(std::string("tests/data/mpc-sequence/") + f + ".dat");
+  }
+  int compared = 0;
+  for (const auto& file : files) {
+    const LexlsProblem problem = read_lexls(::crowdwalk::testing::repository_path(file));
+    const Hierarchy& h = problem.hierarchy;
+    Solver solver;
+    std::vector<Result> results{solver.solve(h)};
+    if (problem.solution_guess.has_value() && problem.working_set.size() == static_cast<std::size_t>(h.num_rows())) {
+      results.push_back(solver.solve(h, WarmStart{*problem.solution_guess, problem.working_set}));
+    }
+    for (const Result& r : results) {
+      ASSERT_TRUE(r.info.dual_path) << file;
+      const Vector y = h.A * r.x;
+      for (Index i = 0; i < h.num_rows(); ++i) {
+        const double v = y[i] - std::clamp(y[i], h.lower[i], h.upper[i]);
+        EXPECT_EQ(std::memcmp(&v, &r.violation[i], sizeof v), 0) << file << " row " << i << ": " << v << " vs " << r.violation[i];
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 5);
+}
+
 TEST(LexlsSolverData, ADeferrableStopCycleConvergesWarm) {
   const LexlsProblem problem = tail_problem("deferrable-stop-cycle.dat");
   const Hierarchy& h = problem.hierarchy;
