@@ -531,8 +531,11 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
   auto u = dual_u.head(ws.n);
   const Index sv = ws.simple_var[static_cast<std::size_t>(p)];
   u.setZero();
+  Index lo = ws.n, hi = -1;  // ũ is zero outside columns [lo, hi]
   if (sv >= 0) {  // L⁻¹ e_sv = row sv of J₀ (zero before sv: J₀ is upper triangular)
     u.tail(ws.n - sv) = (sign * ws.simple_coef[p]) * chol_jr.row(sv).segment(sv, ws.n - sv).transpose();
+    lo = sv;
+    hi = chol_jlast[static_cast<std::size_t>(sv)];
   } else {
     // ũ = J₀ᵀ n = Σ_c n_c · (row c of J₀), over the row's nonzeros c (skipped eight at a time
     // where they are zero): row c of J₀ is zero before c and after chol_jlast[c], so each term
@@ -546,6 +549,8 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
     for (Index c = next_nonzero(a, 0, ws.n); c < ws.n; c = next_nonzero(a, c + 1, ws.n)) {
       const Index len = chol_jlast[static_cast<std::size_t>(c)] + 1 - c;
       u.segment(c, len) += (sign * a[c]) * chol_jr.row(c).segment(c, len).transpose();
+      lo = std::min(lo, c);
+      hi = std::max(hi, c + len - 1);
     }
   }
   Split split;
@@ -554,7 +559,19 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
   if (ws.k == 0) return split;
   const auto q1 = ws.Q.topLeftCorner(ws.n, ws.k);
   auto w1 = ws.w.head(ws.k);
-  w1.noalias() = q1.transpose() * u;
+  if (ws.k >= 2 && lo <= hi) {
+    // Q̂₁ᵀũ on the columns where ũ can be nonzero, from an even column and over an even count
+    // (or to n): Eigen's row-major product sums each entry over pairs of columns from column 0
+    // (SSE2), then the odd last one, so the pairs kept are the whole product's and the ones
+    // skipped would add ±0 to sums that are never −0: the same bits. (k = 1 is a dot product,
+    // whose order depends on where the vector starts: the whole of it then.)
+    const Index from = lo - lo % 2;
+    Index to = hi + 1;
+    if ((to - from) % 2 != 0 && to < ws.n) ++to;
+    w1.noalias() = ws.Q.block(from, 0, to - from, ws.k).transpose() * u.segment(from, to - from);
+  } else {
+    w1.noalias() = q1.transpose() * u;
+  }
   u.noalias() -= q1 * w1;
   split.free_norm = u.norm();
   if (split.free_norm < kReorthogonalize * split.norm) {
