@@ -1,5 +1,5 @@
 // The solver's workspace: the data every stage of doc/solver.md's algorithm reads and writes,
-// and nothing else (the stages are the functions of solver_hard_set, solver_factor,
+// and nothing else (the stages are the functions of solver_hard_set, solver_factor, solver_products,
 // solver_level, solver_warm, solver_polish; the dual path keeps its own state, solver_dual).
 // Private to src/lexls. The names follow doc/solver.md:
 //
@@ -108,6 +108,7 @@ inline constexpr Index kWarmBudgetPerRow = 2;            // see Solver::solve_im
 inline constexpr double kDualRegularization = 1e-10;      // see DualPath::dual_factor (G singular)
 inline constexpr Index kDualRefineSteps = 12;            // see DualPath::dual_refine (G regularized)
 inline constexpr double kDualRefineConverged = 1e-12;    // see DualPath::dual_refine (G regularized)
+inline constexpr Index kBlockRows = 4;                  // see index_packets (rows sharing a packet list)
 inline constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see DualPath::project
 
 struct Workspace {
@@ -139,6 +140,7 @@ struct Workspace {
 
   // ---- level objective factorization (solver_factor)
   Matrix R;                        // (n × n), rows 0..r−1 used; column c ↔ Q column k + c
+  RowMatrix r_rows;                // (n × n) R row by row while fold_rows_into_r builds it
   Vector d, z;                     // (n) each
   bool r_valid = false;
   bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
@@ -148,12 +150,25 @@ struct Workspace {
 
   // ---- scratch
   Vector w, g, mu;                 // (n) each (w: Qᵀa; g: gradient; mu: hard multipliers)
+  Vector y_g;                      // (n) Yᵀ g in the vertex test (LevelSolver::signed_multipliers)
   std::vector<std::pair<double, Index>> breakpoints;  // (m) scratch of the line search
   RowMatrix gathered;              // (m × n) objective rows of a level, gathered for rebuild_r
   Matrix M;                        // ((m + n) × (n + 1)) scratch of rebuild_r
   Vector house;                    // (n + 1) scratch of householder_r
   std::vector<Index> pivot;        // (n) column order of exact_step's pivoted factorization
   Vector basic_z;                  // (n) exact_step's basic solution, in pivoted order
+  std::vector<std::pair<Index, bool>> vertex_rows;  // (m) the vertex test's rows at a bound (row, at its upper one)
+
+  // ---- A's nonzero packets (solver_products): the SIMD packets of Eigen's products (P consecutive
+  // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],
+  // packet_begin[i + 1]), those of any row of rows [4b, 4b + 4) block_index[block_begin[b],
+  // block_begin[b + 1]); found at the first product that asks after start() (index_packets)
+  std::vector<std::int32_t> packet_index;  // (m n) at most
+  std::vector<std::int32_t> packet_begin;  // (m + 1)
+  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ n) at most
+  std::vector<std::int32_t> block_begin;   // (⌈m/4⌉ + 1)
+  std::vector<std::uint8_t> packet_seen;   // (n) scratch of index_packets
+  bool packets_ready = false;
 
   // ---- counters
   Info info;
