@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "solver_hard_set.hpp"
+#include "solver_products.hpp"
 
 namespace crowdwalk::lexls::detail {
 namespace {
@@ -390,8 +391,8 @@ void DualPath::dual_gram(Index begin, Index lead) {
 DualPath::Outcome DualPath::dual_solve(std::span<const RowState> guess, Index pause_after) {
   const Index top_end = ws.h->level_begin(ws.levels - 1);  // rows [0, top_end) are the constraints
   if (!dual_factor(top_end)) return Outcome::kAbandoned;
-  blocks_top = dual_blocks(0, top_end, 0);
-  blocks_all = dual_blocks(top_end, ws.m, blocks_top);
+  blocks_top = index_row_blocks(ws, 0, top_end, row_blocks, 0);
+  blocks_all = index_row_blocks(ws, top_end, ws.m, row_blocks, blocks_top);
   // The previous solve's joins can be reused while they match (dual_join): only on the same J₀.
   join_replay = join_count > 0 && factor_unchanged && join_n == ws.n &&
                 join_rank_tolerance == ws.settings->rank_tolerance;
@@ -517,7 +518,7 @@ DualPath::Outcome DualPath::dual_iterate(Index pause_after) {
       listed_count = kept;
       if (p < 0) {  // a full pass, from a fresh A x
         listed_count = 0;
-        rows_times_x(0, blocks_top, ws.y);
+        blocks_times(ws, blocks(0, blocks_top), ws.x, ws.y);
         for (Index i = 0; i < top_end; ++i) {
           if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
           if (!consider(i, ws.y[i])) continue;
@@ -542,56 +543,6 @@ DualPath::Outcome DualPath::dual_iterate(Index pause_after) {
     if (ws.info.iterations - before > 1) listed_count = 0;  // an active row left on the way: a full pass
   }
   return dual_refine(top_end) ? Outcome::kSolved : Outcome::kAbandoned;
-}
-
-// The rows [begin, end) as the blocks rows_times_x multiplies (from the first at `at` in
-// `blocks`; returns the end): each single-variable row alone (stop = −1), the runs of other
-// rows as one block each. A run of one row would be Eigen's dot product (another order of the
-// sum than its matrix-vector product's), so it takes a single-variable neighbour along.
-Index DualPath::dual_blocks(Index begin, Index end, Index at) {
-  Index i = begin;
-  while (i < end) {
-    if (ws.simple_var[static_cast<std::size_t>(i)] >= 0) {
-      row_blocks[static_cast<std::size_t>(at++)] = RowBlock{i, -1};
-      ++i;
-      continue;
-    }
-    Index stop = i + 1;
-    while (stop < end && ws.simple_var[static_cast<std::size_t>(stop)] < 0) ++stop;
-    Index from = i;
-    if (stop - from == 1) {
-      if (stop < end) {
-        ++stop;
-      } else if (from > begin) {
-        --from;
-      }
-    }
-    row_blocks[static_cast<std::size_t>(at++)] = RowBlock{from, stop};
-    i = stop;
-  }
-  return at;
-}
-
-// out = A x on the rows of row_blocks[first, last): a single-variable row as its one product,
-// out_i = 0 + c_i x_sv, the bits the dense row gives (its other products add ±0 to sums that
-// start from +0, so the sum is c_i x_sv, or +0 where that is ±0), and each block of other rows
-// by one matrix-vector product. Eigen's row-major product computes a row the same way in
-// whichever block of rows it falls (SSE2: full packets, then the odd column), so those rows keep
-// their bits too. (With -march=native its last rows take half packets: there a row's bits may
-// move with the blocks.) On LexLS's 88-variable file 136 of the 209 rows are single-variable
-// (74 of the 112 above the last level, 62 of its 97); on a controller's, 45 of 294.
-void DualPath::rows_times_x(Index first, Index last, Vector& out) const {
-  const auto x = ws.x.head(ws.n);
-  for (Index b = first; b < last; ++b) {
-    const RowBlock block = row_blocks[static_cast<std::size_t>(b)];
-    if (block.stop < 0) {
-      const Index i = block.from;
-      out[i] = 0.0 + ws.simple_coef[i] * x[ws.simple_var[static_cast<std::size_t>(i)]];
-    } else {
-      out.segment(block.from, block.stop - block.from).noalias() =
-          ws.h->A.middleRows(block.from, block.stop - block.from) * x;
-    }
-  }
 }
 
 DualPath::Split DualPath::dual_project(Index p, double sign) {
@@ -871,7 +822,7 @@ bool DualPath::dual_refine(Index top_end) {
   double previous = kInfinity;
   bool converged = steps == 1;
   for (Index step = 0; step < steps; ++step) {
-    rows_times_x(blocks_top, blocks_all, ws.dy);
+    blocks_times(ws, blocks(blocks_top, blocks_all), ws.x, ws.dy);
     ws.dy.segment(top_end, count) -= ws.lo.segment(top_end, count);  // v = A_P x − b
     ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
     ws.g.head(ws.n) *= -1.0;
@@ -912,7 +863,7 @@ bool DualPath::dual_refine(Index top_end) {
   if (!converged) return false;
   // Every row at the final x, in one product: the checks below, and the result (dual_solve's
   // caller reads y).
-  rows_times_x(0, blocks_all, ws.y);
+  blocks_times(ws, blocks(0, blocks_all), ws.x, ws.y);
   // Multipliers from x: T λ = J₁ᵀ (G x − c) = J₁ᵀ A_Pᵀ v.
   ws.dy.segment(top_end, count) = ws.y.segment(top_end, count) - ws.lo.segment(top_end, count);
   double dual_scale = 0.0;

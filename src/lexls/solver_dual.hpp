@@ -8,6 +8,7 @@
 
 #include <span>
 
+#include "solver_products.hpp"
 #include "solver_workspace.hpp"
 
 namespace crowdwalk::lexls::detail {
@@ -79,8 +80,6 @@ class DualPath {
   [[nodiscard]] double dual_sign(Index c) const;
   [[nodiscard]] double dual_bound(Index c) const;
   bool dual_refine(Index top_end);
-  Index dual_blocks(Index begin, Index end, Index at);
-  void rows_times_x(Index first, Index last, Vector& out) const;
   Outcome dual_iterate(Index pause_after);
   void pause_copy(bool to_paused);
 
@@ -104,14 +103,13 @@ class DualPath {
   Vector dual_c, dual_lambda, dual_r;  // (n) each: c = A_Pᵀ b_P, multipliers (one per column
                                        // of T) and dual step direction
   std::vector<Index> dual_listed;  // (m) the rows found violated at the last full pass (dual_solve)
-  // The rows as the blocks of the products A x (dual_blocks, rows_times_x): a single-variable
-  // row (stop = −1) or a run of other rows [from, stop); this solve's, the rows above the last
-  // level in [0, blocks_top), the last level's in [blocks_top, blocks_all).
-  struct RowBlock {
-    Index from = 0;
-    Index stop = -1;
-  };
+  // The rows as the blocks of the products A x (index_row_blocks, blocks_times): this solve's,
+  // the rows above the last level in [0, blocks_top), the last level's in [blocks_top, blocks_all).
   std::vector<RowBlock> row_blocks;  // (m)
+  [[nodiscard]] std::span<const RowBlock> blocks(Index first, Index last) const {
+    return std::span<const RowBlock>(row_blocks).subspan(static_cast<std::size_t>(first),
+                                                         static_cast<std::size_t>(last - first));
+  }
   Index blocks_top = 0, blocks_all = 0;
   Vector dual_uc, dual_u;          // (n) each: ũ_c = L⁻¹ c, and a vector of u-space (dual_project)
   // The factors of G = A_Pᵀ A_P, kept from one solve to the next (dual_factor):

@@ -166,4 +166,41 @@ Index q_columns_times(Workspace& ws, Index first, Index count, const Vector& v, 
   return paired;
 }
 
+Index index_row_blocks(const Workspace& ws, Index begin, Index end, std::span<RowBlock> blocks, Index at) {
+  Index i = begin;
+  while (i < end) {
+    if (ws.simple_var[static_cast<std::size_t>(i)] >= 0) {
+      blocks[static_cast<std::size_t>(at++)] = RowBlock{i, -1};
+      ++i;
+      continue;
+    }
+    Index stop = i + 1;
+    while (stop < end && ws.simple_var[static_cast<std::size_t>(stop)] < 0) ++stop;
+    Index from = i;
+    if (stop - from == 1) {
+      if (stop < end) {
+        ++stop;
+      } else if (from > begin) {
+        --from;
+      }
+    }
+    blocks[static_cast<std::size_t>(at++)] = RowBlock{from, stop};
+    i = stop;
+  }
+  return at;
+}
+
+void blocks_times(const Workspace& ws, std::span<const RowBlock> blocks, const Vector& v, Vector& out) {
+  const auto x = v.head(ws.n);
+  for (const RowBlock block : blocks) {
+    if (block.stop < 0) {
+      const Index i = block.from;
+      out[i] = 0.0 + ws.simple_coef[i] * x[ws.simple_var[static_cast<std::size_t>(i)]];
+    } else {
+      out.segment(block.from, block.stop - block.from).noalias() =
+          ws.h->A.middleRows(block.from, block.stop - block.from) * x;
+    }
+  }
+}
+
 }  // namespace crowdwalk::lexls::detail

@@ -1,6 +1,11 @@
-// Matrix-vector products of the level-by-level method that skip A's zero SIMD packets and round
-// exactly as Eigen's dense product does (doc/solver.md, "Products over a row's nonzero packets"):
-// dy = A dx over the rows the ratio test watches, and w = Qᵀ a of a row joining the hard set.
+// Matrix-vector products with A that skip its known zeros and round exactly as Eigen's dense
+// product does (doc/solver.md, "Products over a row's nonzero packets" and "Checks"). Two ways,
+// each where its indexing pays:
+// - by SIMD packets (index_packets, rows_times, q_transpose_times_row): the level-by-level
+//   method's dy = A dx at every step and w = Qᵀ a of a row joining the hard set; its index (A's
+//   nonzero packets, found once an attempt) is a pass over A, repaid by the many steps.
+// - by single-variable rows (index_row_blocks, blocks_times): the dual path's few full products
+//   A x a solve; its index is a pass over the rows' single-variable flags (prepare_rows').
 //
 // Eigen's row-major matrix-vector product (general_matrix_vector_product<RowMajor>) computes each
 // row but the last of an odd row count as one SIMD accumulator over the packets of P consecutive
@@ -11,6 +16,8 @@
 // result bit for bit; the last row of an odd count (which Eigen finishes with half packets on
 // wider SIMD) and a product of one row (Eigen's dot product) are left to Eigen itself.
 #pragma once
+
+#include <span>
 
 #include "solver_workspace.hpp"
 
@@ -32,5 +39,28 @@ void q_transpose_times_row(Workspace& ws, Index i, Vector& out);
 // would for any larger count (all but the last of an odd count, none of a count of 1), i.e.
 // those a later call with the same columns and v may keep as `first`.
 Index q_columns_times(Workspace& ws, Index first, Index count, const Vector& v, Vector& out);
+
+// A run of rows for blocks_times: a single-variable row `from` (stop = −1), or the rows
+// [from, stop), none of them single-variable but possibly one neighbour (see index_row_blocks).
+struct RowBlock {
+  Index from = 0;
+  Index stop = -1;
+};
+
+// Writes the rows [begin, end) as RowBlocks from blocks[at] on and returns the end: each
+// single-variable row alone, each run of other rows as one block. A run of one row would be
+// Eigen's dot product (another order of the sum than its matrix-vector product's), so it takes
+// a single-variable neighbour along.
+Index index_row_blocks(const Workspace& ws, Index begin, Index end, std::span<RowBlock> blocks, Index at);
+
+// out = A v on the rows of `blocks` (v: n entries, finite): a single-variable row i as its one
+// product, out_i = 0 + c_i v_sv, the bits the dense row gives (its other products add ±0 to sums
+// that start from +0, so the sum is c_i v_sv, or +0 where that is ±0), and each block of other
+// rows by one Eigen matrix-vector product. Eigen's row-major product computes a row the same way
+// in whichever block of rows it falls (SSE2: full packets, then the odd column), so those rows
+// keep their bits too. (With -march=native its last rows take half packets: there a row's bits
+// may move with the blocks.) On LexLS's 88-variable file 136 of the 209 rows are single-variable
+// (74 of the 112 above the last level, 62 of its 97); on a controller's, 45 of 294.
+void blocks_times(const Workspace& ws, std::span<const RowBlock> blocks, const Vector& v, Vector& out);
 
 }  // namespace crowdwalk::lexls::detail

@@ -316,7 +316,7 @@ TEST(LexlsSolverData, ABlockDiagonalFactorKeepsFreshAnswers) {
 }
 
 // The dual path computes A x with each single-variable row as its one product and the other
-// rows by blocks (DualPath::rows_times_x), claimed to give every row's bits as the one product
+// rows by blocks (blocks_times, solver_products.hpp), claimed to give every row's bits as the one product
 // of the whole A does. Checked against that product, computed here as write_result does off the
 // dual path: the violations of the last level's equalities (v = a·x − b, every bit of a·x) and of
 // every row, on LexLS's file (136 single-variable rows of 209) and on controller cycles (45 of 294).

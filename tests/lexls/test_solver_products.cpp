@@ -1,11 +1,14 @@
-// src/lexls/solver_products: the products over a row's nonzero packets give Eigen's dense
-// products bit for bit (the level-by-level method's answers depend on it: doc/solver.md,
-// "Products over a row's nonzero packets").
+// src/lexls/solver_products: the products over a row's nonzero packets and over single-variable
+// rows and blocks give Eigen's dense products bit for bit (the answers of the level-by-level
+// method and of the dual path depend on it: doc/solver.md, "Products over a row's nonzero
+// packets" and "Checks").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <vector>
 
 #include "crowdwalk/core/random.hpp"
@@ -151,6 +154,49 @@ TEST(LexlsSolverProducts, StartIndexesANewHierarchy) {
   detail::rows_times(f.ws, 8, v, got);
   expected.noalias() = other.A * v.head(8);
   for (Index i = 0; i < 8; ++i) EXPECT_TRUE(same_bits(expected[i], got[i])) << "row " << i;
+}
+
+// The dual path's products: single-variable rows (some of them with a −0 or a zero coefficient's
+// neighbours) between runs of general rows of every length, split at every [begin, end), against
+// Eigen's product of the whole rows.
+TEST(LexlsSolverProducts, BlocksTimesIsEigensProductBitForBit) {
+  Random rng(20261222);
+  Index single = 0;
+  for (const Index n : kSizes) {
+    for (const Index m : kSizes) {
+      Fixture f(rng, n, m);
+      for (Index i = 0; i < m; ++i) {
+        f.ws.simple_var[static_cast<std::size_t>(i)] = -1;
+        if (rng.uniform() < 0.4) {  // a single-variable row (its other entries ±0)
+          const auto j = std::min<Index>(n - 1, static_cast<Index>(rng.uniform() * static_cast<double>(n)));
+          for (Index q = 0; q < n; ++q) f.h.A(i, q) = rng.uniform() < 0.1 ? -0.0 : 0.0;
+          f.h.A(i, j) = spread(rng);
+          f.ws.simple_var[static_cast<std::size_t>(i)] = j;
+          f.ws.simple_coef[i] = f.h.A(i, j);
+          ++single;
+        }
+      }
+      Vector v(f.ws.cap_n);
+      for (Index j = 0; j < n; ++j) v[j] = spread(rng);
+      Vector expected(m);
+      expected.noalias() = f.h.A * v.head(n);
+      std::vector<detail::RowBlock> blocks(static_cast<std::size_t>(m));
+      for (Index begin = 0; begin < m; ++begin) {
+        for (Index end = begin + 1; end <= m; end += 1 + end / 8) {
+          const Index count = detail::index_row_blocks(f.ws, begin, end, blocks, 0);
+          Vector got = Vector::Constant(m, std::nan(""));
+          detail::blocks_times(f.ws, std::span<const detail::RowBlock>(blocks).first(static_cast<std::size_t>(count)), v,
+                               got);
+          for (Index i = begin; i < end; ++i) {
+            ASSERT_TRUE(same_bits(expected[i], got[i]) || (end - begin == 1 && f.ws.simple_var[static_cast<std::size_t>(i)] < 0))
+                << "n " << n << ", m " << m << ", rows [" << begin << ", " << end << "), row " << i << ": "
+                << expected[i] << " vs " << got[i];
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(single, 1000);
 }
 
 }  // namespace
