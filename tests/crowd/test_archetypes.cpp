@@ -152,7 +152,9 @@ TEST(Archetypes, GroupsWalkAbreastWithTheirDocumentedSizesAndSpacings) {
         }
         const auto g = static_cast<Index>(end - begin);
         EXPECT_LE(g, 4);
-        if (end < crowd.people.size()) EXPECT_GE(g, 2);  // only a crowd's last group takes what is left
+        if (end < crowd.people.size()) {
+          EXPECT_GE(g, 2);  // only a crowd's last group takes what is left
+        }
         if (begin == 0 && size >= 5) ++sizes[g];          // never truncated: its size is the draw
         const Person& first = crowd.people[begin];
         const double ratio = -first.velocity.x() / v;
@@ -206,7 +208,9 @@ TEST(Archetypes, ASeedGivesItsCrowdBackAndSeedsDiffer) {
       EXPECT_EQ(again.people, set[static_cast<std::size_t>(k)].people);
       ASSERT_TRUE(again.origin.has_value());
       EXPECT_EQ(again.origin->settings.archetype, a);
-      if (k > 0) EXPECT_NE(set[static_cast<std::size_t>(k)].people, set[0].people);
+      if (k > 0) {
+        EXPECT_NE(set[static_cast<std::size_t>(k)].people, set[0].people);
+      }
     }
     // Through a crowd file: the archetype is written (a later setting) and read back, so the
     // seed and settings in the file give the crowd again.

@@ -152,7 +152,6 @@ TEST(PerceptionSettings, ValidateNamesTheField) {
   EXPECT_THROW(PerceptionSettings{.position_error_bound = -0.1}.validate(), InvalidInput);
 }
 
-
 // ---- Error models (PerceptionSettings::error_model, crowd::Perception) ----
 namespace models {
 
@@ -161,12 +160,6 @@ const PerceptionSettings kNoisy{.fov_radius = 4.0, .position_error_bound = 0.3, 
 PerceptionSettings with(ErrorModel model, PerceptionSettings s = kNoisy) {
   s.error_model = model;
   return s;
-}
-
-const PerceivedPerson* find(const std::vector<PerceivedPerson>& list, Index id) {
-  for (const auto& p : list)
-    if (p.id == id) return &p;
-  return nullptr;
 }
 
 TEST(ErrorModel, NamesRoundTripAndUnknownIsRefused) {
