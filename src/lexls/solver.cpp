@@ -177,6 +177,11 @@ double level_sq_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy, In
   return sum;
 }
 
+// first_level_beyond_checks at the current x (the first level's rows' values recomputed from x).
+bool first_level_beyond_checks_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy) {
+  return first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0));
+}
+
 // Level j conflicts at the current x (its rows' values recomputed from x).
 bool level_conflicts_at_x(const detail::Workspace& ws, const Hierarchy& hierarchy, Index j) {
   return level_conflicts(ws, hierarchy, j, level_sq_at_x(ws, hierarchy, j));
@@ -355,7 +360,7 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
     // The first level at risk: a probe can be kept only where the first level's optimum is
     // beyond the checks, and the dual path's x (the paused one) bounds that optimum from above.
     // Where x holds the first level within them, the probe would give up: the path goes on at once.
-    if (outcome == Outcome::kPaused && !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
+    if (outcome == Outcome::kPaused && !first_level_beyond_checks_at_x(ws, hierarchy)) {
       outcome = impl_->dual.dual_resume();
     }
     if (outcome == Outcome::kPaused) {
@@ -412,12 +417,12 @@ Status Solver::attempt(const Hierarchy& hierarchy, const Eigen::Ref<const Vector
     for (; level < levels && status == Status::kSolved; ++level) {
       if (impl_->probe == Impl::Probe::kLevelsAboveLast && level + 1 == levels &&
           !levels_above_last_conflict(ws, hierarchy) &&
-          !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
+          !first_level_beyond_checks_at_x(ws, hierarchy)) {
         impl_->gave_up = true;  // the expected conflict is not there: the caller starts again, dual path first
         return status;
       }
       if (impl_->probe == Impl::Probe::kFirstLevel && level == 1 &&
-          !first_level_beyond_checks(ws, hierarchy, level_sq_at_x(ws, hierarchy, 0))) {
+          !first_level_beyond_checks_at_x(ws, hierarchy)) {
         impl_->gave_up = true;  // the first level is not beyond the checks: the dual path resumes
         return status;
       }
