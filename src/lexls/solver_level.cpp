@@ -16,6 +16,7 @@ namespace crowdwalk::lexls::detail {
 // Minimizes ‖v‖² of the rows [begin, end) over the current affine set (see the file comment).
 Status LevelSolver::solve_level(Index begin, Index end, std::span<const RowState> guess) {
   ws.r_valid = false;
+  w_fell_below_r = false;
   polish_rounds = 0;
   vertex_optimal = vertex_stuck = false;
   exact_next = false;
@@ -164,10 +165,11 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       moved += dx_norm;
     }
     // Full step taken: the level's optimum on the current active set. Check multipliers.
-    // Objective rows whose violation has the wrong sign lie strictly inside their bounds:
-    // all of them leave W at once (the relaxed problem's optimum is then no worse than with
-    // any single drop). Hard inequalities sit exactly at their bounds: one leaves at a time,
-    // the most negative (or, under Bland's rule, the smallest row index).
+    // Objective rows whose violation has the wrong sign lie strictly inside their bounds (or
+    // went through the whole interval, and switch side): they leave W all at once, or the most
+    // negative alone where W would fall below r rows again (exchange_objective_rows). Hard
+    // inequalities sit exactly at their bounds: one leaves at a time, the most negative (or,
+    // under Bland's rule, the smallest row index).
     ws.g.head(ws.n).setZero();
     Index objective_drops = 0;
     Index objective_rows = 0;
@@ -178,6 +180,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
     // stops above it. A level whose W rows are all within the feasibility tolerance is
     // satisfied: done (its multipliers are rounding).
     double dual_scale = 0.0;
+    bool descended = true;  // this optimum's true ‖v‖² is below the previous optimum's (exchange_objective_rows)
     if (least_norm) {
       dual_scale = ws.x.head(ws.n).cwiseAbs().maxCoeff();
     } else {
@@ -235,6 +238,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       slid_optima = slide ? slid_optima + 1 : 0;
       const Index b = ws.settings->degenerate_steps_before_bland;
       if (warm_started && (stalled_optima > b || slid_optima > kSlideFactor * b)) return Status::kIterationLimit;
+      descended = level_sq < optimum_sq * (1.0 - kStallFraction);
       optimum_sq = level_sq;
       optimum_x_norm = x_norm;
       hard_dropped = false;
@@ -271,29 +275,8 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       exact_landed = false;
       ++ws.info.iterations;
       note_step(0.0);
-      // A downdate costs about 3 r² flops a row, a rebuild about (|W| + r) r² (Cholesky) to
-      // 2 (|W| + r) r² (Householder): many drops at once (a cold start's first level drops
-      // dozens of the rows violated at x = 0) are cheaper by one rebuild.
-      if (ws.r_valid && !bland && 3 * objective_drops > objective_rows - objective_drops + rr) ws.r_valid = false;
-      for (Index i = begin; i < end; ++i) {
-        Row& s = ws.status[static_cast<std::size_t>(i)];
-        if (s != Row::kObjUpper && s != Row::kObjLower) continue;
-        if (bland && i != first_objective_drop) continue;
-        const double v = ws.y[i] - ws.objective_bound(i);
-        const double signed_multiplier = s == Row::kObjUpper ? v : -v;
-        if (signed_multiplier * ws.row_norm[i] >= -dual_tol) continue;
-        const double tol = ws.feas_tol(i);
-        if (s == Row::kObjUpper && ws.y[i] < ws.lo[i] - tol) {
-          s = Row::kObjLower;  // went through the whole interval: violated on the other side
-        } else if (s == Row::kObjLower && ws.y[i] > ws.up[i] + tol) {
-          s = Row::kObjUpper;
-        } else {
-          if (ws.r_valid && !r_remove_row(ws, i)) ws.r_valid = false;
-          s = Row::kInactive;
-          dropped_rows.push_back(i);
-        }
-      }
-      ws.d_stale = true;
+      exchange_objective_rows(begin, end, rr, dual_tol, objective_drops, objective_rows, first_objective_drop,
+                              descended);
       continue;
     }
     Index drop = -1;
@@ -392,6 +375,79 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
     }
     exact_landed = false;
   }
+}
+
+// ------------------------------------------------------------------ the exchange in W
+// What the multiplier test does with objective row i at the level's optimum on its active set:
+// its multiplier is its violation, signed by the bound it is held at; of the wrong sign (below
+// −dual_tol, scaled by the row's norm, into *scaled) the row either went through its whole
+// interval (violated on the other side: it switches side and stays in W) or lies strictly inside
+// its bounds (it leaves W).
+LevelSolver::ObjectiveExit LevelSolver::objective_exit(Index i, double dual_tol, double* scaled) const {
+  const Row s = ws.status[static_cast<std::size_t>(i)];
+  if (s != Row::kObjUpper && s != Row::kObjLower) return ObjectiveExit::kStays;
+  const double v = ws.y[i] - ws.objective_bound(i);
+  *scaled = (s == Row::kObjUpper ? v : -v) * ws.row_norm[i];
+  if (*scaled >= -dual_tol) return ObjectiveExit::kStays;
+  const double tol = ws.feas_tol(i);
+  const bool through = s == Row::kObjUpper ? ws.y[i] < ws.lo[i] - tol : ws.y[i] > ws.up[i] + tol;
+  return through ? ObjectiveExit::kSwitches : ObjectiveExit::kLeaves;
+}
+
+// The multiplier test's exchange in W (iterate), given its counts over the level's rows: the
+// objective rows (|W|, equalities included), those of the wrong sign, the first of them; and
+// whether this optimum's true ‖v‖² is below the previous optimum's. Every row that went through
+// its interval switches side. The rows strictly inside their bounds leave W all at once, as this
+// method always did, but for one case: when leaving would take W below r rows (r = the free
+// dimension) for the second time in the level, only the one with the most negative multiplier
+// leaves (ties to the smallest index), as a hard inequality does. The step of a W with fewer
+// rows than free directions is the regularized minimum-norm one, which puts every row left in W
+// at its bound, moves x far and crosses the inactive rows (the ones just dropped among them) at
+// rates far above its own decrease, so that each line search after it stops after one to three
+// rows; once is one refill of W, but a level that comes back to W ≥ r only to drop below it
+// again goes round that refill (21 times in level 1 of a stop's restart: doc/solver.md, "The
+// exchange in W"). The rows left in W inside their bounds still count in the model the next step goes down
+// on, so a single drop is made only while the optima go down: one that did not (a row dropped
+// alone and crossed again, round and round, as on a random conflicting hierarchy) drops them
+// all, whose step goes down on the level's true ‖v‖². Under Bland's rule only the row
+// `bland_row` is looked at, as before. Where no row is singled out the operations are the former
+// ones, in the same order.
+void LevelSolver::exchange_objective_rows(Index begin, Index end, Index rr, double dual_tol, Index wrong_sign,
+                                          Index objective_rows, Index bland_row, bool descended) {
+  Index inside = 0;
+  Index leaving = -1;  // the most negative of the rows inside their bounds
+  double worst = 0.0;
+  for (Index i = begin; i < end && !bland; ++i) {
+    double scaled = 0.0;
+    if (objective_exit(i, dual_tol, &scaled) != ObjectiveExit::kLeaves) continue;
+    ++inside;
+    if (leaving < 0 || scaled < worst) {
+      worst = scaled;
+      leaving = i;
+    }
+  }
+  const bool keeps_r = objective_rows - inside >= rr;
+  const bool all_at_once = bland || !descended || keeps_r || !w_fell_below_r;
+  if (all_at_once && !bland && !keeps_r) w_fell_below_r = true;
+  // A downdate costs about 3 r² flops a row, a rebuild about (|W| + r) r² (Cholesky) to
+  // 2 (|W| + r) r² (Householder): many drops at once (a cold start's first level drops
+  // dozens of the rows violated at x = 0) are cheaper by one rebuild.
+  if (all_at_once && ws.r_valid && !bland && 3 * wrong_sign > objective_rows - wrong_sign + rr) ws.r_valid = false;
+  for (Index i = begin; i < end; ++i) {
+    if (bland && i != bland_row) continue;
+    double scaled = 0.0;
+    const ObjectiveExit exit = objective_exit(i, dual_tol, &scaled);
+    if (exit == ObjectiveExit::kStays) continue;
+    Row& s = ws.status[static_cast<std::size_t>(i)];
+    if (exit == ObjectiveExit::kSwitches) {
+      s = s == Row::kObjUpper ? Row::kObjLower : Row::kObjUpper;  // violated on the other side
+    } else if (all_at_once || i == leaving) {
+      if (ws.r_valid && !r_remove_row(ws, i)) ws.r_valid = false;
+      s = Row::kInactive;
+      dropped_rows.push_back(i);
+    }
+  }
+  ws.d_stale = true;
 }
 
 // ------------------------------------------------------------------ the vertex test

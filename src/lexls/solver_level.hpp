@@ -4,6 +4,7 @@
 // reads: the polish of the current level, the warm-start mode and the anti-cycling rule.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <span>
@@ -58,6 +59,10 @@ class LevelSolver {
   Status iterate(Index begin, Index end, bool least_norm);
   [[nodiscard]] bool hard_inequality_multiplier(Index c, double* scaled) const;
   [[nodiscard]] bool step_goes_down(Index rr) const;
+  enum class ObjectiveExit : std::uint8_t { kStays, kSwitches, kLeaves };
+  [[nodiscard]] ObjectiveExit objective_exit(Index i, double dual_tol, double* scaled) const;
+  void exchange_objective_rows(Index begin, Index end, Index rr, double dual_tol, Index wrong_sign,
+                               Index objective_rows, Index bland_row, bool descended);
   void vertex_test(Index begin, Index end, double dual_tol);
   void signed_multipliers(Index* kept);
   bool vertex_passive_set(Index guard);
@@ -77,6 +82,7 @@ class LevelSolver {
 
   Workspace& ws;
   Index polish_rounds = 0;         // exact steps taken in this level (see iterate)
+  bool w_fell_below_r = false;     // a drop in this level left W with fewer rows than r (exchange_objective_rows)
   bool exact_next = false;         // the next step is exact_step's, not the regularized one
   bool refine_next = false;        // the next step is a proximal refinement (see iterate)
   bool exact_landed = false;       // the last exact step went all the way: x is the optimum
