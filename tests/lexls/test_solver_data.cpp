@@ -482,7 +482,8 @@ TEST(LexlsSolverData, ASlideThatEndsIsNotGivenUp) {
 // Result; where the first level is beyond the dual path's checks the hinted solve skips it.
 TEST(LexlsSolverData, TheConflictHintChangesTheWorkNotTheAnswer) {
   for (const char* name : {"deferrable-stop-cycle.dat", "deferrable-stop-candidate.dat", "hierarchy2-vertex.dat",
-                           "hierarchy2-rounding.dat", "hierarchy3-slide.dat", "stop-first-alarm.dat"}) {
+                           "hierarchy2-rounding.dat", "hierarchy3-slide.dat", "stop-first-alarm.dat",
+                           "hierarchy3-first-conflict.dat"}) {
     SCOPED_TRACE(name);
     const LexlsProblem problem = tail_problem(name);
     const Hierarchy& h = problem.hierarchy;
@@ -534,6 +535,56 @@ TEST(LexlsSolverData, TheProbeEndsTheStopsFirstAlarmedCycleEarlier) {
   std::printf("[tail, probe] stop-first-alarm.dat: %ld iterations never paused, %ld with the probe, %ld with the hint\n",
               static_cast<long>(reference.info.iterations), static_cast<long>(r.info.iterations),
               static_cast<long>(with_hint.info.iterations));
+}
+
+// Hierarchy 3's first conflicting cycle on paper-tables-dmax06 (tests/data/tail/README.md: the
+// previous answer the dual path's, so no hint; doc/benchmarks.md §1.6, "Hierarchies 2 and 3's
+// first conflicting cycles"): its levels above the last conflict far beyond the dual path's
+// checks (the rows above the last, as one level, have a least ‖v‖² above 10² × Σ (feasibility
+// tolerance × ‖a_i‖)²: no x holds them all within their tolerances), so the dual path is
+// abandoned, and the answer is bitwise the level-by-level method's from the same start (the dual
+// path off) and the hinted solve's; certified by the interior-point oracle, with the cold solve's
+// levels.
+TEST(LexlsSolverData, AFirstConflictingCycleIsItsFallbacksAnswer) {
+  const LexlsProblem problem = tail_problem("hierarchy3-first-conflict.dat");
+  const Hierarchy& h = problem.hierarchy;
+  const WarmStart warm{*problem.solution_guess, problem.working_set};
+  Settings level_by_level;
+  level_by_level.dual_path = false;
+  Solver controller, fallback(level_by_level), hinted, cold_solver;
+  const Result r = controller.solve(h, warm);
+  ASSERT_EQ(r.info.status, Status::kSolved);
+  EXPECT_TRUE(r.info.dual_abandoned && r.info.levels_conflict && !r.info.warm_restarted);
+  const Result& lbl = fallback.solve(h, warm);
+  EXPECT_TRUE(testing::bitwise_equal(r, lbl));
+  const Result& with_hint = hinted.solve(h, WarmStart{*problem.solution_guess, problem.working_set, true});
+  EXPECT_TRUE(with_hint.info.dual_skipped);
+  EXPECT_TRUE(testing::bitwise_equal(r, with_hint));
+  const Result cold = certified_cold_solve(cold_solver, h);
+  expect_warm_as_cold(h, r, cold);
+  expect_lexicographically_optimal(h, r.x);
+
+  // The rows above the last as one level: its optimum is beyond the dual path's checks.
+  const Index top = h.level_begin(h.num_levels() - 1);
+  const Index sizes[] = {top};
+  Hierarchy above(h.num_variables(), sizes);
+  above.A = h.A.topRows(top);
+  above.lower = h.lower.head(top);
+  above.upper = h.upper.head(top);
+  Solver merged;
+  const Result& together = merged.solve(above);
+  ASSERT_EQ(together.info.status, Status::kSolved);
+  expect_lexicographically_optimal(above, together.x);
+  double tolerance_sq = 0.0;
+  for (Index i = 0; i < top; ++i) {
+    const double t = merged.settings().feasibility_tolerance * h.A.row(i).norm();
+    tolerance_sq += t * t;
+  }
+  EXPECT_GT(together.level_violation_sq[0], 1e2 * tolerance_sq);
+  std::printf("[tail, first conflict] hierarchy3-first-conflict.dat: warm %ld iterations (level by level %ld), "
+              "cold %ld; the rows above the last as one level: least ||v||^2 %.3g against 1e2 x %.3g\n",
+              static_cast<long>(r.info.iterations), static_cast<long>(lbl.info.iterations),
+              static_cast<long>(cold.info.iterations), together.level_violation_sq[0], tolerance_sq);
 }
 
 // A Hierarchy 2 of paper-tables-dmax06 (tests/data/tail/README.md) whose level F ends at
