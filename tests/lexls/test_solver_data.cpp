@@ -537,35 +537,6 @@ TEST(LexlsSolverData, TheProbeEndsTheStopsFirstAlarmedCycleEarlier) {
               static_cast<long>(with_hint.info.iterations));
 }
 
-// An emergency stop's restart (tests/data/tail/stop-restart.dat: paper-fig4, Hierarchy 1, its
-// level 1 of 446 rows unsatisfiable in 56 variables), solved as the controller solves it after
-// restart(): x = 0, no working set, expect_conflict. At level 1's optima about 20-40 of W's 59-79
-// rows lie inside their bounds; leaving all at once took W below the free dimension (79 -> 39,
-// r = 56) at 21 of its 26 optima, and each time its regularized step crossed them again one to
-// three a line search: 267 iterations, 1 669 factorization updates. Where W would fall below r a
-// second time the most negative leaves alone (doc/solver.md, "The exchange in W"). Checked: the
-// answer is the lexicographic optimum by the interior-point certificate (oracle.hpp, independent
-// of the solver), the same bit for bit with the dual path off and without the hint, in fewer
-// than 150 iterations (133 measured).
-TEST(LexlsSolverData, AStopsRestartKeepsWDetermined) {
-  const LexlsProblem problem = tail_problem("stop-restart.dat");
-  const Hierarchy& h = problem.hierarchy;
-  const Vector zero = Vector::Zero(h.num_variables());
-  Settings level_by_level;
-  level_by_level.dual_path = false;
-  Solver controller, plain, without_dual(level_by_level);
-  const Result r = controller.solve(h, WarmStart{zero, {}, true});
-  ASSERT_EQ(r.info.status, Status::kSolved);
-  EXPECT_TRUE(r.info.dual_skipped && r.info.levels_conflict);
-  EXPECT_EQ(contract_errors(h, r), "");
-  expect_lexicographically_optimal(h, r.x);
-  EXPECT_TRUE(testing::bitwise_equal(r, plain.solve(h)));
-  EXPECT_TRUE(testing::bitwise_equal(r, without_dual.solve(h)));
-  EXPECT_LT(r.info.iterations, 150);
-  std::printf("[tail, stop restart] stop-restart.dat as the controller: %ld iterations, %ld factorization updates\n",
-              static_cast<long>(r.info.iterations), static_cast<long>(r.info.factorization_updates));
-}
-
 // Hierarchy 3's first conflicting cycle on paper-tables-dmax06 (tests/data/tail/README.md: the
 // previous answer the dual path's, so no hint; doc/benchmarks.md §1.6, "Hierarchies 2 and 3's
 // first conflicting cycles"): its levels above the last conflict far beyond the dual path's
@@ -614,6 +585,35 @@ TEST(LexlsSolverData, AFirstConflictingCycleIsItsFallbacksAnswer) {
               "cold %ld; the rows above the last as one level: least ||v||^2 %.3g against 1e2 x %.3g\n",
               static_cast<long>(r.info.iterations), static_cast<long>(lbl.info.iterations),
               static_cast<long>(cold.info.iterations), together.level_violation_sq[0], tolerance_sq);
+}
+
+// An emergency stop's restart (tests/data/tail/stop-restart.dat: paper-fig4, Hierarchy 1, its
+// level 1 of 446 rows unsatisfiable in 56 variables), solved as the controller solves it after
+// restart(): x = 0, no working set, expect_conflict. At level 1's optima about 20-40 of W's 59-79
+// rows lie inside their bounds; leaving all at once took W below the free dimension (79 -> 39,
+// r = 56) at 21 of its 26 optima, and each time its regularized step crossed them again one to
+// three a line search: 267 iterations, 1 669 factorization updates. Where W would fall below r a
+// second time the most negative leaves alone (doc/solver.md, "The exchange in W"). Checked: the
+// answer is the lexicographic optimum by the interior-point certificate (oracle.hpp, independent
+// of the solver), the same bit for bit with the dual path off and without the hint, in fewer
+// than 150 iterations (133 measured).
+TEST(LexlsSolverData, AStopsRestartKeepsWDetermined) {
+  const LexlsProblem problem = tail_problem("stop-restart.dat");
+  const Hierarchy& h = problem.hierarchy;
+  const Vector zero = Vector::Zero(h.num_variables());
+  Settings level_by_level;
+  level_by_level.dual_path = false;
+  Solver controller, plain, without_dual(level_by_level);
+  const Result r = controller.solve(h, WarmStart{zero, {}, true});
+  ASSERT_EQ(r.info.status, Status::kSolved);
+  EXPECT_TRUE(r.info.dual_skipped && r.info.levels_conflict);
+  EXPECT_EQ(contract_errors(h, r), "");
+  expect_lexicographically_optimal(h, r.x);
+  EXPECT_TRUE(testing::bitwise_equal(r, plain.solve(h)));
+  EXPECT_TRUE(testing::bitwise_equal(r, without_dual.solve(h)));
+  EXPECT_LT(r.info.iterations, 150);
+  std::printf("[tail, stop restart] stop-restart.dat as the controller: %ld iterations, %ld factorization updates\n",
+              static_cast<long>(r.info.iterations), static_cast<long>(r.info.factorization_updates));
 }
 
 // A Hierarchy 2 of paper-tables-dmax06 (tests/data/tail/README.md) whose level F ends at
