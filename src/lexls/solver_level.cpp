@@ -166,8 +166,9 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
     }
     // Full step taken: the level's optimum on the current active set. Check multipliers.
     // Objective rows whose violation has the wrong sign lie strictly inside their bounds (or
-    // went through the whole interval, and switch side): they leave W all at once, or the most
-    // negative alone where W would fall below r rows again (exchange_objective_rows). Hard
+    // went through the whole interval, and switch side): they leave W all at once, or on the
+    // first level the most negative alone where W would fall below r rows again
+    // (exchange_objective_rows). Hard
     // inequalities sit exactly at their bounds: one leaves at a time, the most negative (or,
     // under Bland's rule, the smallest row index).
     ws.g.head(ws.n).setZero();
@@ -398,9 +399,10 @@ LevelSolver::ObjectiveExit LevelSolver::objective_exit(Index i, double dual_tol,
 // objective rows (|W|, equalities included), those of the wrong sign, the first of them; and
 // whether this optimum's true ‖v‖² is below the previous optimum's. Every row that went through
 // its interval switches side. The rows strictly inside their bounds leave W all at once, as this
-// method always did, but for one case: when leaving would take W below r rows (r = the free
-// dimension) for the second time in the level, only the one with the most negative multiplier
-// leaves (ties to the smallest index), as a hard inequality does. The step of a W with fewer
+// method always did, but for one case: on the first level (begin = 0: no level above, so no hard
+// row), when leaving would take W below r rows (r = the free dimension) for the second time in
+// the level, only the one with the most negative multiplier leaves (ties to the smallest index),
+// as a hard inequality does. The step of a W with fewer
 // rows than free directions is the regularized minimum-norm one, which puts every row left in W
 // at its bound, moves x far and crosses the inactive rows (the ones just dropped among them) at
 // rates far above its own decrease, so that each line search after it stops after one to three
@@ -409,9 +411,10 @@ LevelSolver::ObjectiveExit LevelSolver::objective_exit(Index i, double dual_tol,
 // exchange in W"). The rows left in W inside their bounds still count in the model the next step goes down
 // on, so a single drop is made only while the optima go down: one that did not (a row dropped
 // alone and crossed again, round and round, as on a random conflicting hierarchy) drops them
-// all, whose step goes down on the level's true ‖v‖². Under Bland's rule only the row
-// `bland_row` is looked at, as before. Where no row is singled out the operations are the former
-// ones, in the same order.
+// all, whose step goes down on the level's true ‖v‖². Only the first level: on the levels below
+// (Hierarchies 2 and 3's collision levels) the same rule changed the closed loop's answers beyond
+// rounding (doc/benchmarks.md §1.6). Under Bland's rule only the row `bland_row` is looked at, as
+// before. Where no row is singled out the operations are the former ones, in the same order.
 void LevelSolver::exchange_objective_rows(Index begin, Index end, Index rr, double dual_tol, Index wrong_sign,
                                           Index objective_rows, Index bland_row, bool descended) {
   Index inside = 0;
@@ -427,7 +430,7 @@ void LevelSolver::exchange_objective_rows(Index begin, Index end, Index rr, doub
     }
   }
   const bool keeps_r = objective_rows - inside >= rr;
-  const bool all_at_once = bland || !descended || keeps_r || !w_fell_below_r;
+  const bool all_at_once = bland || !descended || keeps_r || !w_fell_below_r || begin > 0;
   if (all_at_once && !bland && !keeps_r) w_fell_below_r = true;
   // A downdate costs about 3 r² flops a row, a rebuild about (|W| + r) r² (Cholesky) to
   // 2 (|W| + r) r² (Householder): many drops at once (a cold start's first level drops

@@ -589,14 +589,14 @@ TEST(LexlsSolverData, AFirstConflictingCycleIsItsFallbacksAnswer) {
 
 // An emergency stop's restart (tests/data/tail/stop-restart.dat: paper-fig4, Hierarchy 1, its
 // level 1 of 446 rows unsatisfiable in 56 variables), solved as the controller solves it after
-// restart(): x = 0, no working set, expect_conflict. At level 1's optima about 20-40 of W's 59-79
-// rows lie inside their bounds; leaving all at once took W below the free dimension (79 -> 39,
+// restart(): x = 0, no working set, expect_conflict. At level 1's optima up to 40 of W's 59-79
+// rows lay inside their bounds; leaving all at once took W below the free dimension (79 -> 39,
 // r = 56) at 21 of its 26 optima, and each time its regularized step crossed them again one to
 // three a line search: 267 iterations, 1 669 factorization updates. Where W would fall below r a
-// second time the most negative leaves alone (doc/solver.md, "The exchange in W"). Checked: the
-// answer is the lexicographic optimum by the interior-point certificate (oracle.hpp, independent
-// of the solver), the same bit for bit with the dual path off and without the hint, in fewer
-// than 150 iterations (133 measured).
+// second time in the first level the most negative leaves alone (doc/solver.md, "The exchange in
+// W"). Checked: the answer is the lexicographic optimum by the interior-point certificate
+// (oracle.hpp, independent of the solver), the same bit for bit with the dual path off and
+// without the hint, in fewer than 150 iterations (133 measured).
 TEST(LexlsSolverData, AStopsRestartKeepsWDetermined) {
   const LexlsProblem problem = tail_problem("stop-restart.dat");
   const Hierarchy& h = problem.hierarchy;
