@@ -1,6 +1,8 @@
 // The hard set (doc/solver.md, "Factorization updates"): rows joining and leaving Y, T.
 #include "solver_hard_set.hpp"
 
+#include <cstring>
+
 #include "solver_factor.hpp"
 #include "solver_products.hpp"
 
@@ -19,18 +21,91 @@ void project_row(Workspace& ws, Index i) {
 }
 
 // ------------------------------------------------------------------ hard set updates
-// Columns (a, b) of Q (n entries each, contiguous) rotated by gv, as Givens::apply on each
-// row: a plain loop over two restrict pointers, which the compiler vectorizes.
-void rotate_q_columns(Workspace& ws, Index a, Index b, const Givens& gv) {
-  double* __restrict qa = &ws.Q(0, a);
-  double* __restrict qb = &ws.Q(0, b);
-  const double c = gv.c, s = gv.s;
-  for (Index row = 0; row < ws.n; ++row) {
-    const double u = qa[row], v = qb[row];
-    qa[row] = c * u + s * v;
-    qb[row] = -s * u + c * v;
+// A hard-set update rotates adjacent columns of Q in a chain: hard_add bottom up, (c − 1, c) for
+// c = n − 1 … k + 1 (those with w_c = 0 skipped), hard_remove top down, (c, c + 1) for c = p …
+// k − 2. Its rotations are found first (they depend on w or T alone, never on Q), then applied
+// by rotate_q_chain row block by row block: an entry of Q goes through the rotations of its
+// columns in the chain's order, and each row of Q independently of the others, so every entry
+// takes the same operations in the same order as when each rotation sweeps its two whole
+// columns; the column a rotation shares with the next stays in registers (one load and one
+// store an entry and rotation instead of two each). Q is the same bit for bit.
+namespace {
+
+// Two entries of a column of Q as one SIMD value (GCC/Clang vector extension: each lane is the
+// scalar IEEE operation, so the lanes round as the scalar code does).
+using Pair = double __attribute__((vector_size(16)));
+constexpr Index kChainPairs = 4;                 // pairs of rows a block of rotate_q_chain holds
+constexpr Index kChainRows = 2 * kChainPairs;    // rows of Q a block holds in registers
+
+inline Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+
+// Rows [row0, row0 + 2 Pairs) of Q through the chain's rotations, in order. Bottom up (hard_add),
+// rotation t leaves column a_t + 1 final and a_t's new entries in `carry`, the next rotation's
+// second column (unless rotations were skipped between them: then carry is stored and the next
+// second column loaded); top down (hard_remove), it leaves a_t final and carries a_t + 1.
+template <Index Pairs, bool BottomUp>
+void rotate_q_rows(double* q, Index ld, const QRotation* chain, Index count, Index row0) {
+  Pair carry[Pairs];
+  Index carry_col = BottomUp ? chain[0].a + 1 : chain[0].a;
+  for (Index r = 0; r < Pairs; ++r) carry[r] = load_pair(q + carry_col * ld + row0 + 2 * r);
+  for (Index t = 0; t < count; ++t) {
+    const Index a = chain[t].a;
+    const double cs = chain[t].gv.c, sn = chain[t].gv.s;
+    const Pair c = {cs, cs}, s = {sn, sn}, minus_s = {-sn, -sn};
+    double* qa = q + a * ld + row0;
+    double* qb = qa + ld;
+    if (BottomUp) {
+      if (a + 1 != carry_col) {
+        for (Index r = 0; r < Pairs; ++r) store_pair(q + carry_col * ld + row0 + 2 * r, carry[r]);
+        for (Index r = 0; r < Pairs; ++r) carry[r] = load_pair(qb + 2 * r);
+      }
+      for (Index r = 0; r < Pairs; ++r) {
+        const Pair u = load_pair(qa + 2 * r), v = carry[r];
+        store_pair(qb + 2 * r, minus_s * u + c * v);
+        carry[r] = c * u + s * v;
+      }
+      carry_col = a;
+    } else {
+      for (Index r = 0; r < Pairs; ++r) {
+        const Pair u = carry[r], v = load_pair(qb + 2 * r);
+        store_pair(qa + 2 * r, c * u + s * v);
+        carry[r] = minus_s * u + c * v;
+      }
+      carry_col = a + 1;
+    }
+  }
+  for (Index r = 0; r < Pairs; ++r) store_pair(q + carry_col * ld + row0 + 2 * r, carry[r]);
+}
+
+// The same for one row (the last of an odd n): Givens::apply's arithmetic, rotation by rotation.
+void rotate_q_row(double* q, Index ld, const QRotation* chain, Index count, Index row) {
+  for (Index t = 0; t < count; ++t) {
+    double& u = q[chain[t].a * ld + row];
+    double& v = q[(chain[t].a + 1) * ld + row];
+    chain[t].gv.apply(u, v);
   }
 }
+
+// Q's columns rotated by ws.q_chain[0, count), in order: each (a, a + 1) as Givens::apply on each
+// row (u, v) → (c u + s v, −s u + c v), bit for bit (see above).
+template <bool BottomUp>
+void rotate_q_chain(Workspace& ws, Index count) {
+  if (count == 0) return;
+  double* q = ws.Q.data();
+  const Index ld = ws.Q.outerStride();
+  const QRotation* chain = ws.q_chain.data();
+  Index row = 0;
+  for (; row + kChainRows <= ws.n; row += kChainRows) rotate_q_rows<kChainPairs, BottomUp>(q, ld, chain, count, row);
+  for (; row + 2 <= ws.n; row += 2) rotate_q_rows<1, BottomUp>(q, ld, chain, count, row);
+  if (row < ws.n) rotate_q_row(q, ld, chain, count, row);
+}
+
+}  // namespace
 
 // Adds row i to the active hard set. Returns false (and changes nothing) when it is linearly
 // dependent on the rows already active. With update_r, R and d are carried along.
@@ -41,14 +116,16 @@ bool hard_add(Workspace& ws, Index i, bool update_r) {
   const double free_norm = ws.w.segment(ws.k, rr).norm();
   if (!(free_norm > ws.settings->rank_tolerance * std::max(ws.row_norm[i], 1e-300))) return false;
   ws.q_identity = false;
-  // Rotate the free part of w into its first entry (column k of Q), bottom up.
+  // Rotate the free part of w into its first entry (column k of Q), bottom up; Q's columns at
+  // the end, by the chain of these rotations.
+  Index chain = 0;
   for (Index c = ws.n - 1; c > ws.k; --c) {
     if (ws.w[c] == 0.0) continue;
     double rho = 0.0;
     const Givens gv = Givens::zeroing(ws.w[c - 1], ws.w[c], &rho);
     ws.w[c - 1] = rho;
     ws.w[c] = 0.0;
-    rotate_q_columns(ws, c - 1, c, gv);
+    ws.q_chain[static_cast<std::size_t>(chain++)] = QRotation{c - 1, gv};
     if (update_r && ws.r_valid) {
       // Columns (c−1, c) of Q are columns (c−1−k, c−k) of R: rotate them, then fix the fill
       // at R(c−k, c−1−k) with a row rotation.
@@ -64,6 +141,7 @@ bool hard_add(Workspace& ws, Index i, bool update_r) {
       ++ws.info.factorization_updates;
     }
   }
+  rotate_q_chain</*BottomUp=*/true>(ws, chain);
   ++ws.info.factorization_updates;
   ws.T.col(ws.k).head(ws.k + 1) = ws.w.head(ws.k + 1);
   ws.active_row[static_cast<std::size_t>(ws.k)] = i;
@@ -94,16 +172,19 @@ void hard_remove(Workspace& ws, Index p) {
     ws.T.col(c).head(c + 2) = ws.T.col(c + 1).head(c + 2);
     ws.active_row[static_cast<std::size_t>(c)] = ws.active_row[static_cast<std::size_t>(c + 1)];
   }
-  // T(:, p..k−2) is upper Hessenberg: rotate rows (c, c+1) and Q columns (c, c+1).
+  // T(:, p..k−2) is upper Hessenberg: rotate rows (c, c+1) of T, then Q's columns (c, c+1) by
+  // the chain of these rotations.
+  Index chain = 0;
   for (Index c = p; c + 1 < ws.k; ++c) {
     double rho = 0.0;
     const Givens gv = Givens::zeroing(ws.T(c, c), ws.T(c + 1, c), &rho);
     ws.T(c, c) = rho;
     ws.T(c + 1, c) = 0.0;
     for (Index col = c + 1; col + 1 < ws.k; ++col) gv.apply(ws.T(c, col), ws.T(c + 1, col));
-    rotate_q_columns(ws, c, c + 1, gv);
+    ws.q_chain[static_cast<std::size_t>(chain++)] = QRotation{c, gv};
     ++ws.info.factorization_updates;
   }
+  rotate_q_chain</*BottomUp=*/false>(ws, chain);
   --ws.k;
   ++ws.updates_since_refactor;
   // Q column k is free now. Move it to the end of Z so that R gains a last column (a cheap

@@ -8,7 +8,6 @@
 namespace crowdwalk::lexls::detail {
 
 void project_row(Workspace& ws, Index i);
-void rotate_q_columns(Workspace& ws, Index a, Index b, const Givens& gv);
 bool hard_add(Workspace& ws, Index i, bool update_r);
 void hard_remove(Workspace& ws, Index p);
 void refactor_hard(Workspace& ws);

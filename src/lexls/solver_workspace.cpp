@@ -35,6 +35,7 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   next.pivot.resize(static_cast<std::size_t>(nn));
   next.basic_z.resize(nn);
   next.vertex_rows.resize(static_cast<std::size_t>(mm));
+  next.q_chain.resize(static_cast<std::size_t>(nn));
   next.packet_index.resize(static_cast<std::size_t>(mm * nn));
   next.packet_begin.resize(static_cast<std::size_t>(mm + 1));
   next.block_index.resize(static_cast<std::size_t>((mm / kBlockRows + 1) * nn));

@@ -68,6 +68,12 @@ struct Givens {
   }
 };
 
+// One rotation of a hard-set update: Q's columns (a, a + 1) by gv (solver_hard_set's rotate_q_chain).
+struct QRotation {
+  Index a = 0;
+  Givens gv;
+};
+
 // True when the 8 entries from e are all zero (+0 or −0): their bits, the sign bit shifted out,
 // OR'ed (entry != 0.0 exactly when these bits are not all 0, NaN included): one test for 8
 // entries in the scans for nonzeros of a row (prepare_rows, the dual path's Gram matrix).
@@ -158,6 +164,7 @@ struct Workspace {
   std::vector<Index> pivot;        // (n) column order of exact_step's pivoted factorization
   Vector basic_z;                  // (n) exact_step's basic solution, in pivoted order
   std::vector<std::pair<Index, bool>> vertex_rows;  // (m) the vertex test's rows at a bound (row, at its upper one)
+  std::vector<QRotation> q_chain;  // (n) the rotations of Q of one hard_add or hard_remove (rotate_q_chain)
 
   // ---- A's nonzero packets (solver_products): the SIMD packets of Eigen's products (P consecutive
   // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],
