@@ -107,6 +107,39 @@ void rotate_q_chain(Workspace& ws, Index count) {
 
 }  // namespace
 
+// T x = rhs for x in place (rhs: k entries), T's k × k upper triangle: Eigen's
+// `T.topLeftCorner(k, k).triangularView<Upper>().solveInPlace(rhs)` step for step
+// (triangular_solve_vector, column-major, on the left): from the bottom, panels of
+// EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH columns, each solved by substitution (an entry that is exactly
+// zero skipped, as Eigen does) and then taken off the rows above by Eigen's own matrix-vector
+// kernel, so every entry takes the same operations in the same order. The substitution's short
+// updates (1–7 entries) are plain loops here instead of Eigen's vectorized segment expressions,
+// whose set-up cost more than they do (the vertex test solves this once a Lawson–Hanson step).
+void solve_t(const Workspace& ws, Index k, double* rhs) {
+  using LhsMapper = Eigen::internal::const_blas_data_mapper<double, Index, Eigen::ColMajor>;
+  using RhsMapper = Eigen::internal::const_blas_data_mapper<double, Index, Eigen::ColMajor>;
+  constexpr Index kPanel = EIGEN_TUNE_TRIANGULAR_PANEL_WIDTH;
+  const double* t = ws.T.data();
+  const Index ld = ws.T.outerStride();
+  for (Index pi = k; pi > 0; pi -= kPanel) {
+    const Index width = std::min(pi, kPanel);
+    const Index start = pi - width;
+    for (Index q = 0; q < width; ++q) {
+      const Index i = pi - q - 1;
+      if (rhs[i] == 0.0) continue;
+      rhs[i] /= t[i + i * ld];
+      const double xi = rhs[i];
+      const double* col = t + i * ld;
+      for (Index j = start; j < i; ++j) rhs[j] -= xi * col[j];
+    }
+    if (start > 0) {
+      Eigen::internal::general_matrix_vector_product<Index, double, LhsMapper, Eigen::ColMajor, false, double, RhsMapper,
+                                                     false>::run(start, width, LhsMapper(t + start * ld, ld),
+                                                                 RhsMapper(rhs + start, 1), rhs, 1, -1.0);
+    }
+  }
+}
+
 // Adds row i to the active hard set. Returns false (and changes nothing) when it is linearly
 // dependent on the rows already active. With update_r, R and d are carried along.
 bool hard_add(Workspace& ws, Index i, bool update_r) {
@@ -237,7 +270,7 @@ bool swap_in_equality(Workspace& ws, Index i) {
   if (!any_inequality) return false;
   // T α = w[0:k]: a_i = Σ α_c a_active(c).
   ws.mu.head(ws.k) = ws.w.head(ws.k);
-  ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(ws.mu.head(ws.k));
+  solve_t(ws, ws.k, ws.mu.data());
   const double scale = ws.k > 0 ? ws.mu.head(ws.k).cwiseAbs().maxCoeff() : 0.0;
   Index best = -1;
   double best_value = 1e-8 * scale;

@@ -8,6 +8,7 @@
 namespace crowdwalk::lexls::detail {
 
 void project_row(Workspace& ws, Index i);
+void solve_t(const Workspace& ws, Index k, double* rhs);
 bool hard_add(Workspace& ws, Index i, bool update_r);
 void hard_remove(Workspace& ws, Index p);
 void refactor_hard(Workspace& ws);

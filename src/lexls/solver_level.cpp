@@ -303,7 +303,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       // T μ = −Yᵀ g.
       ws.mu.head(ws.k).noalias() = ws.Q.leftCols(ws.k).topRows(ws.n).transpose() * ws.g.head(ws.n);
       ws.mu.head(ws.k) *= -1.0;  // (a negated product inside noalias() would allocate a temporary)
-      ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(ws.mu.head(ws.k));
+      solve_t(ws, ws.k, ws.mu.data());
       double worst = -dual_tol;
       for (Index c = 0; c < ws.k; ++c) {
         const Index row = ws.active_row[static_cast<std::size_t>(c)];
@@ -442,7 +442,7 @@ void LevelSolver::signed_multipliers(Index* kept) {
   if (ws.k == 0) return;
   *kept = q_columns_times(ws, std::min(*kept, ws.k), ws.k, ws.g, ws.y_g);
   ws.mu.head(ws.k) = -ws.y_g.head(ws.k);
-  ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(ws.mu.head(ws.k));
+  solve_t(ws, ws.k, ws.mu.data());
   for (Index c = 0; c < ws.k; ++c) {
     if (ws.status[static_cast<std::size_t>(ws.active_row[static_cast<std::size_t>(c)])] == Row::kHardLower) {
       ws.mu[c] = -ws.mu[c];

@@ -2,7 +2,7 @@
 // row block by row block (rotate_q_chain); Q and T must be bit for bit those of the rotations
 // applied one at a time over Q's two whole columns, Givens::apply on each row (the arithmetic
 // before the chains, and what every answer of the level-by-level method depends on: doc/solver.md,
-// "Factorization updates").
+// "Factorization updates"). solve_t must be Eigen's triangular solve bit for bit.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -140,6 +140,40 @@ TEST(LexlsSolverHardSet, UpdatesRotateQAsOneRotationAtATimeBitForBit) {
   }
   EXPECT_GT(skipped, 20);
   EXPECT_GT(rotated, 5000);
+}
+
+// solve_t (T x = rhs in place, T the hard set's upper triangle) is Eigen's triangular solve step
+// for step: its bits for every size around the panel width of 8, with right-hand sides that hold
+// exact zeros (skipped by both) and entries spread over 2^±30 (so that an order shows).
+TEST(LexlsSolverHardSet, SolveTIsEigensTriangularSolveBitForBit) {
+  Random rng(20261222);
+  Index order_sensitive = 0;  // entries where a plain back substitution differs: the test can fail
+  for (Index k = 1; k <= 58; ++k) {
+    detail::Workspace ws;
+    ws.reserve(k, 1, 1);
+    ws.T.setZero();
+    for (Index col = 0; col < k; ++col) {
+      for (Index row = 0; row < col; ++row) ws.T(row, col) = rng.normal() * std::ldexp(1.0, static_cast<int>(rng.uniform(-30.0, 30.0)));
+      ws.T(col, col) = (rng.uniform() < 0.5 ? -1.0 : 1.0) * rng.uniform(0.5, 2.0);
+    }
+    for (int trial = 0; trial < 4; ++trial) {
+      Vector rhs(ws.cap_n);
+      for (Index i = 0; i < k; ++i) rhs[i] = rng.uniform() < 0.15 ? 0.0 : rng.normal() * std::ldexp(1.0, static_cast<int>(rng.uniform(-30.0, 30.0)));
+      Vector expected = rhs;
+      ws.T.topLeftCorner(k, k).triangularView<Eigen::Upper>().solveInPlace(expected.head(k));
+      Vector plain = rhs;
+      for (Index i = k - 1; i >= 0; --i) {
+        for (Index j = i + 1; j < k; ++j) plain[i] -= ws.T(i, j) * plain[j];
+        plain[i] /= ws.T(i, i);
+      }
+      detail::solve_t(ws, k, rhs.data());
+      for (Index i = 0; i < k; ++i) {
+        ASSERT_TRUE(same_bits(expected[i], rhs[i])) << "k " << k << ", entry " << i << ": " << expected[i] << " vs " << rhs[i];
+        order_sensitive += same_bits(plain[i], expected[i]) ? 0 : 1;
+      }
+    }
+  }
+  EXPECT_GT(order_sensitive, 500);
 }
 
 }  // namespace
