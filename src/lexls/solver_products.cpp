@@ -9,7 +9,7 @@ namespace crowdwalk::lexls::detail {
 namespace {
 
 using Packet = Eigen::internal::packet_traits<double>::type;
-constexpr Index kPacket = Eigen::internal::packet_traits<double>::size;
+constexpr Index kPacket = kPacketDoubles;
 static_assert(kBlockRows == 4, "packet_dot4 takes the rows of a block");
 
 // Σ_j u_j v_j as Eigen's row-major product computes a row of an even row count: one accumulator

@@ -35,11 +35,11 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   next.pivot.resize(static_cast<std::size_t>(nn));
   next.basic_z.resize(nn);
   next.vertex_rows.resize(static_cast<std::size_t>(mm));
-  next.packet_index.resize(static_cast<std::size_t>(mm * nn));
+  next.packet_index.resize(static_cast<std::size_t>(mm * (nn / kPacketDoubles)));
   next.packet_begin.resize(static_cast<std::size_t>(mm + 1));
-  next.block_index.resize(static_cast<std::size_t>((mm / kBlockRows + 1) * nn));
+  next.block_index.resize(static_cast<std::size_t>((mm / kBlockRows + 1) * (nn / kPacketDoubles)));
   next.block_begin.resize(static_cast<std::size_t>(mm / kBlockRows + 2));
-  next.packet_seen.resize(static_cast<std::size_t>(nn));
+  next.packet_seen.resize(static_cast<std::size_t>(nn / kPacketDoubles));
   next.d.resize(nn);
   next.z.resize(nn);
   next.w.resize(nn);

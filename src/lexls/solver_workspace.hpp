@@ -108,6 +108,7 @@ inline constexpr Index kWarmBudgetPerRow = 2;            // see Solver::solve_im
 inline constexpr double kDualRegularization = 1e-10;      // see DualPath::dual_factor (G singular)
 inline constexpr Index kDualRefineSteps = 12;            // see DualPath::dual_refine (G regularized)
 inline constexpr double kDualRefineConverged = 1e-12;    // see DualPath::dual_refine (G regularized)
+inline constexpr Index kPacketDoubles = Eigen::internal::packet_traits<double>::size;  // Eigen's SIMD packet
 inline constexpr Index kBlockRows = 4;                  // see index_packets (rows sharing a packet list)
 inline constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see DualPath::project
 
@@ -163,11 +164,11 @@ struct Workspace {
   // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],
   // packet_begin[i + 1]), those of any row of rows [4b, 4b + 4) block_index[block_begin[b],
   // block_begin[b + 1]); found at the first product that asks after start() (index_packets)
-  std::vector<std::int32_t> packet_index;  // (m n) at most
+  std::vector<std::int32_t> packet_index;  // (m ⌊n/P⌋) at most; P = kPacketDoubles
   std::vector<std::int32_t> packet_begin;  // (m + 1)
-  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ n) at most
+  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ ⌊n/P⌋) at most
   std::vector<std::int32_t> block_begin;   // (⌈m/4⌉ + 1)
-  std::vector<std::uint8_t> packet_seen;   // (n) scratch of index_packets
+  std::vector<std::uint8_t> packet_seen;   // (⌊n/P⌋) scratch of index_packets
   bool packets_ready = false;
 
   // ---- counters
