@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 
 namespace crowdwalk::lexls::detail {
 
@@ -80,25 +81,34 @@ double eigen_row(const double* u, const double* v, Index n) {
 }  // namespace
 
 void index_packets(Workspace& ws) {
+  // Branch-free (a row's zero packets fall where they may: a test per packet mispredicts often on
+  // rows of scattered nonzeros): each packet's index is written, and kept by advancing `next`,
+  // only where the packet holds a nonzero; a block's union of packets is a bit set, read out in
+  // column order.
   const Index full = ws.n / kPacket;
+  const Index words = (full + 63) / 64;
+  std::uint64_t* seen = ws.packet_seen.data();
   std::int32_t next = 0, next_block = 0;
   for (Index top = 0; top < ws.m; top += kBlockRows) {
-    std::fill(ws.packet_seen.begin(), ws.packet_seen.begin() + full, std::uint8_t{0});
+    std::fill(seen, seen + words, std::uint64_t{0});
     for (Index i = top; i < std::min(top + kBlockRows, ws.m); ++i) {
       ws.packet_begin[static_cast<std::size_t>(i)] = next;
       const double* row = ws.h->A.row(i).data();
       for (Index p = 0; p < full; ++p) {
-        bool any = false;
-        for (Index q = 0; q < kPacket; ++q) any = any || row[p * kPacket + q] != 0.0;
-        if (!any) continue;
-        ws.packet_index[static_cast<std::size_t>(next++)] = static_cast<std::int32_t>(p);
-        ws.packet_seen[static_cast<std::size_t>(p)] = 1;
+        std::uint64_t bits = 0;  // the packet's entries' bits but their signs: 0 iff all are ±0
+        for (Index q = 0; q < kPacket; ++q) bits |= std::bit_cast<std::uint64_t>(row[p * kPacket + q]) << 1;
+        const bool any = bits != 0;
+        ws.packet_index[static_cast<std::size_t>(next)] = static_cast<std::int32_t>(p);
+        next += static_cast<std::int32_t>(any);
+        seen[p / 64] |= std::uint64_t{any} << (p % 64);
       }
     }
     ws.block_begin[static_cast<std::size_t>(top / kBlockRows)] = next_block;
-    for (Index p = 0; p < full; ++p) {
-      if (ws.packet_seen[static_cast<std::size_t>(p)] == 0) continue;
-      ws.block_index[static_cast<std::size_t>(next_block++)] = static_cast<std::int32_t>(p);
+    for (Index w = 0; w < words; ++w) {
+      for (std::uint64_t bits = seen[w]; bits != 0; bits &= bits - 1) {
+        ws.block_index[static_cast<std::size_t>(next_block++)] =
+            static_cast<std::int32_t>(w * 64 + std::countr_zero(bits));
+      }
     }
   }
   ws.packet_begin[static_cast<std::size_t>(ws.m)] = next;

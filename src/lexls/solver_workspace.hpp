@@ -168,7 +168,7 @@ struct Workspace {
   std::vector<std::int32_t> packet_begin;  // (m + 1)
   std::vector<std::int32_t> block_index;   // (⌈m/4⌉ ⌊n/P⌋) at most
   std::vector<std::int32_t> block_begin;   // (⌈m/4⌉ + 1)
-  std::vector<std::uint8_t> packet_seen;   // (⌊n/P⌋) scratch of index_packets
+  std::vector<std::uint64_t> packet_seen;  // (⌈⌊n/P⌋/64⌉) scratch of index_packets: a block's packets, a bit each
   bool packets_ready = false;
 
   // ---- counters
