@@ -49,7 +49,7 @@ struct Fixture {
   }
 };
 
-constexpr Index kSizes[] = {1, 2, 3, 4, 5, 7, 8, 9, 13, 16, 17, 40, 41, 58};
+constexpr Index kSizes[] = {1, 2, 3, 4, 5, 7, 8, 9, 13, 16, 17, 40, 41, 58, 131};  // 131: 65 packets, past one 64-bit word of index_packets' set
 
 TEST(LexlsSolverProducts, RowsTimesIsEigensProductBitForBit) {
   Random rng(20261221);
