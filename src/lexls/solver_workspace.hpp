@@ -68,6 +68,12 @@ struct Givens {
   }
 };
 
+// One rotation of a hard-set update: Q's columns (a, a + 1) by gv (solver_hard_set's rotate_q_chain).
+struct QRotation {
+  Index a = 0;
+  Givens gv;
+};
+
 // True when the 8 entries from e are all zero (+0 or −0): their bits, the sign bit shifted out,
 // OR'ed (entry != 0.0 exactly when these bits are not all 0, NaN included): one test for 8
 // entries in the scans for nonzeros of a row (prepare_rows, the dual path's Gram matrix).
@@ -108,6 +114,7 @@ inline constexpr Index kWarmBudgetPerRow = 2;            // see Solver::solve_im
 inline constexpr double kDualRegularization = 1e-10;      // see DualPath::dual_factor (G singular)
 inline constexpr Index kDualRefineSteps = 12;            // see DualPath::dual_refine (G regularized)
 inline constexpr double kDualRefineConverged = 1e-12;    // see DualPath::dual_refine (G regularized)
+inline constexpr Index kPacketDoubles = Eigen::internal::packet_traits<double>::size;  // Eigen's SIMD packet
 inline constexpr Index kBlockRows = 4;                  // see index_packets (rows sharing a packet list)
 inline constexpr double kReorthogonalize = 0.70710678118654752;  // 1/√2, see DualPath::project
 
@@ -158,16 +165,17 @@ struct Workspace {
   std::vector<Index> pivot;        // (n) column order of exact_step's pivoted factorization
   Vector basic_z;                  // (n) exact_step's basic solution, in pivoted order
   std::vector<std::pair<Index, bool>> vertex_rows;  // (m) the vertex test's rows at a bound (row, at its upper one)
+  std::vector<QRotation> q_chain;  // (n) the rotations of Q of one hard_add or hard_remove (rotate_q_chain)
 
   // ---- A's nonzero packets (solver_products): the SIMD packets of Eigen's products (P consecutive
   // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],
   // packet_begin[i + 1]), those of any row of rows [4b, 4b + 4) block_index[block_begin[b],
   // block_begin[b + 1]); found at the first product that asks after start() (index_packets)
-  std::vector<std::int32_t> packet_index;  // (m n) at most
+  std::vector<std::int32_t> packet_index;  // (m ⌊n/P⌋) at most; P = kPacketDoubles
   std::vector<std::int32_t> packet_begin;  // (m + 1)
-  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ n) at most
+  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ ⌊n/P⌋) at most
   std::vector<std::int32_t> block_begin;   // (⌈m/4⌉ + 1)
-  std::vector<std::uint8_t> packet_seen;   // (n) scratch of index_packets
+  std::vector<std::uint64_t> packet_seen;  // (⌈⌊n/P⌋/64⌉) scratch of index_packets: a block's packets, a bit each
   bool packets_ready = false;
 
   // ---- counters
