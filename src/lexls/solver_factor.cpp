@@ -2,6 +2,9 @@
 #include "solver_factor.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "solver_hard_set.hpp"
 
@@ -205,6 +208,83 @@ void fold_row(Workspace& ws, Index offset, Index size, double rhs) {
   ++ws.info.factorization_updates;
 }
 
+namespace {
+
+// The conditioning test of the normal equations' factor (cholesky_r) watched pivot by pivot:
+// the test is min_j L_jj > kNormalConditioning · max_j L_jj over all of L's diagonal, and once
+// the pivots so far fail it, every longer prefix fails it too (its minimum can only fall, its
+// maximum only rise), so the factorization can stop there with the same verdict. Pivots that
+// are not finite end the watch (the full factorization and the final test then decide, as
+// before).
+struct PivotWatch {
+  double conditioning;
+  double min = std::numeric_limits<double>::infinity();
+  double max = 0.0;
+  bool watching = true;
+  // False when the pivots so far already fail the test.
+  bool admit(double pivot) {
+    if (!watching) return true;
+    if (!std::isfinite(pivot)) {
+      watching = false;
+      return true;
+    }
+    min = std::min(min, pivot);
+    max = std::max(max, pivot);
+    return min > conditioning * max;
+  }
+};
+
+// Eigen 3.4's llt_inplace<double, Lower>::unblocked (Eigen/src/Cholesky/LLT.h), the same
+// operations on the same blocks in the same order, with each pivot shown to the watch: returns
+// -1 when factored, else the column of the first non-positive pivot or of the pivot after which
+// the watch gave up.
+template <typename MatrixType>
+Index llt_unblocked_watched(MatrixType& mat, PivotWatch& watch) {
+  const Index size = mat.rows();
+  for (Index k = 0; k < size; ++k) {
+    const Index rs = size - k - 1;
+    Eigen::Block<MatrixType, Eigen::Dynamic, 1> a21(mat, k + 1, k, rs, 1);
+    Eigen::Block<MatrixType, 1, Eigen::Dynamic> a10(mat, k, 0, 1, k);
+    Eigen::Block<MatrixType, Eigen::Dynamic, Eigen::Dynamic> a20(mat, k + 1, 0, rs, k);
+    double x = mat.coeff(k, k);
+    if (k > 0) x -= a10.squaredNorm();
+    if (x <= 0.0) return k;
+    mat.coeffRef(k, k) = x = std::sqrt(x);
+    if (!watch.admit(x)) return k;
+    if (k > 0 && rs > 0) a21.noalias() -= a20 * a10.adjoint();
+    if (rs > 0) a21 /= x;
+  }
+  return -1;
+}
+
+}  // namespace
+
+// Eigen 3.4's llt_inplace<double, Lower>::blocked (what Eigen::LLT<Ref<Matrix>, Lower> runs,
+// without LLT::compute's L1 norm, which only rcond() reads): L in gram's lower triangle, bit for
+// bit Eigen's, and true when L's diagonal ratio min/max is above `conditioning`. False as soon
+// as a pivot is not positive or the pivots so far fail that ratio; gram is then partly factored.
+bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning) {
+  PivotWatch watch{conditioning};
+  const Index size = gram.rows();
+  if (size < 32) {
+    if (llt_unblocked_watched(gram, watch) >= 0) return false;
+  } else {
+    const Index block_size = std::min<Index>(std::max<Index>((size / 8 / 16) * 16, 8), 128);
+    for (Index k = 0; k < size; k += block_size) {
+      const Index bs = std::min(block_size, size - k);
+      const Index rs = size - k - bs;
+      Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a11(gram, k, k, bs, bs);
+      Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a21(gram, k + bs, k, rs, bs);
+      Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a22(gram, k + bs, k + bs, rs, rs);
+      if (llt_unblocked_watched(a11, watch) >= 0) return false;
+      if (rs > 0) a11.adjoint().template triangularView<Eigen::Upper>().template solveInPlace<Eigen::OnTheRight>(a21);
+      if (rs > 0) a22.template selfadjointView<Eigen::Lower>().rankUpdate(a21, -1.0);
+    }
+  }
+  const auto diag = gram.diagonal().cwiseAbs();
+  return diag.minCoeff() > conditioning * diag.maxCoeff();
+}
+
 // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
 // RᵀR = (A_W Z)ᵀ(A_W Z) + ε² I by a Cholesky factorization, Rᵀ d = (A_W Z)ᵀ (b_W − y_W).
 // About rows·r² + r³/3 flops against Householder's 2 (rows + r) r², and a symmetric rank
@@ -219,10 +299,7 @@ bool cholesky_r(Workspace& ws, Index rows, Index cols) {
   gram.triangularView<Eigen::Lower>().setZero();
   gram.diagonal().setConstant(ws.eps * ws.eps);
   gram.selfadjointView<Eigen::Lower>().rankUpdate(ws.M.topLeftCorner(rows, cols).transpose());
-  Eigen::LLT<Eigen::Ref<Matrix>, Eigen::Lower> llt(gram);
-  if (llt.info() != Eigen::Success) return false;
-  const auto diag = gram.diagonal().cwiseAbs();
-  if (!(diag.minCoeff() > kNormalConditioning * diag.maxCoeff())) return false;
+  if (!llt_lower_conditioned(gram, kNormalConditioning)) return false;
   // R = Lᵀ: the strict upper triangle from the lower, then the lower cleared (R's invariant).
   gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();
   gram.triangularView<Eigen::StrictlyLower>().setZero();

@@ -15,6 +15,7 @@ void rebuild_r(Workspace& ws, Index begin, Index end);
 void fold_rows_into_r(Workspace& ws, Index rows, Index cols);
 void fold_row(Workspace& ws, Index offset, Index size, double rhs);
 bool cholesky_r(Workspace& ws, Index rows, Index cols);
+[[nodiscard]] bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning);
 void householder_r(Workspace& ws, Index rows, Index cols);
 void reflect_column(Workspace& ws, Index c, Index rows, Index cols, double norm);
 [[nodiscard]] bool factor_well_conditioned(const Workspace& ws);
