@@ -696,7 +696,7 @@ bool LevelSolver::step_goes_down(Index rr) const {
 }
 
 // The rows of the level [begin, end) that the step along dx (dy = A dx) takes to a bound before
-// alpha_cap, sorted by where: ws.breakpoints[0, count).
+// alpha_cap: ws.breakpoints[0, count), in no order (crossing_minimum orders what it reads).
 Index LevelSolver::level_breakpoints(Index begin, Index end, double dx_norm, double alpha_cap) {
   Index count = 0;
   for (Index i = begin; i < end; ++i) {
@@ -713,18 +713,36 @@ Index LevelSolver::level_breakpoints(Index begin, Index end, double dx_norm, dou
     }
     if (a_i < alpha_cap) ws.breakpoints[static_cast<std::size_t>(count++)] = {a_i, i};
   }
-  std::sort(ws.breakpoints.begin(), ws.breakpoints.begin() + count);
   return count;
+}
+
+// Puts into ws.breakpoints[c] the smallest of [c, count) by (where, row), given [0, c) ordered so
+// already: (where, row) is a strict total order (rows are distinct, where is never NaN), so the
+// breakpoints come out as std::sort of all of them would give, bit for bit, while the line search
+// reads only the few it crosses (1.7 of 25 on average on the deferrable stop's scan cycle,
+// doc/benchmarks.md §1.6): the first kSelectedBreakpoints by selection, the rest sorted at once.
+void LevelSolver::order_breakpoint(Index c, Index count) {
+  auto& bp = ws.breakpoints;
+  if (c < kSelectedBreakpoints) {
+    Index best = c;
+    for (Index j = c + 1; j < count; ++j) {
+      if (bp[static_cast<std::size_t>(j)] < bp[static_cast<std::size_t>(best)]) best = j;
+    }
+    std::swap(bp[static_cast<std::size_t>(c)], bp[static_cast<std::size_t>(best)]);
+  } else if (c == kSelectedBreakpoints) {
+    std::sort(bp.begin() + c, bp.begin() + count);
+  }
 }
 
 // The minimum along the step of the level's ‖v‖², ½ φ′(α) = α (quad + S₂) − (lin + S₁) over the
 // `count` breakpoints (S₂ = Σ dyᵢ², S₁ = Σ dyᵢ² αᵢ over the rows crossed so far; lin and quad
 // the objective rows' own terms), at most alpha_cap. *crossed: the rows crossed before it.
-double LevelSolver::crossing_minimum(Index count, double lin, double quad, double alpha_cap, Index* crossed) const {
+double LevelSolver::crossing_minimum(Index count, double lin, double quad, double alpha_cap, Index* crossed) {
   double s1 = 0.0, s2 = 0.0;
   Index c = 0;
   double alpha = alpha_cap;
   for (; c < count; ++c) {
+    order_breakpoint(c, count);
     const auto [a_b, i] = ws.breakpoints[static_cast<std::size_t>(c)];
     const double stationary = (lin + s1) / std::max(quad + s2, 1e-300);
     if (stationary <= a_b) {

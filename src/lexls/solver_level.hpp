@@ -33,6 +33,9 @@ inline constexpr Index kVertexExcluded = 16;
 
 // A step no longer than this fraction of 1 + ‖x‖ counts as one of length zero (negligible_step).
 inline constexpr double kZeroStep = 1e-12;
+// Breakpoints of a line search ordered by selection before the rest are sorted at once
+// (LevelSolver::order_breakpoint).
+inline constexpr Index kSelectedBreakpoints = 8;
 
 class LevelSolver {
  public:
@@ -68,7 +71,8 @@ class LevelSolver {
   bool vertex_passive_set(Index guard);
   bool vertex_step(Index begin, Index end);
   Index level_breakpoints(Index begin, Index end, double dx_norm, double alpha_cap);
-  [[nodiscard]] double crossing_minimum(Index count, double lin, double quad, double alpha_cap, Index* crossed) const;
+  void order_breakpoint(Index c, Index count);
+  [[nodiscard]] double crossing_minimum(Index count, double lin, double quad, double alpha_cap, Index* crossed);
   bool line_search(Index begin, Index end, Index rr, double dx_norm, double alpha_hard, Index blocking_hard,
                    bool hard_upper);
   void ratio_test(Index from, Index to, double dx_norm, double* alpha, Index* blocking, bool* at_upper) const;
