@@ -732,7 +732,7 @@ void DualPath::dual_point() {
   dual_u.head(ws.n) = dual_uc.head(ws.n);
   dual_u.head(ws.n).noalias() += q1 * dual_lambda.head(ws.k);  // u = ũ_c + Q̂₁ (T⁻ᵀ b − Q̂₁ᵀ ũ_c)
   to_x(dual_u.head(ws.n), ws.x.head(ws.n));
-  ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(ws.k));
+  solve_t(ws, ws.k, dual_lambda.data());
 }
 
 // Row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign × the
@@ -752,7 +752,7 @@ bool DualPath::dual_add(Index p, double sign, double bound) {
     const bool dependent = dual_dependent(split);
     const double slack = sign * ws.row_dot(p, ws.x) - bound;  // < 0: not met yet (an inequality)
     dual_r.head(ws.k) = ws.w.head(ws.k);
-    ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(dual_r.head(ws.k));
+    solve_t(ws, ws.k, dual_r.data());
     double t_partial = kInfinity;
     Index drop = -1;
     for (Index c = 0; c < ws.k; ++c) {
@@ -871,7 +871,7 @@ bool DualPath::dual_refine(Index top_end) {
   ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
   to_u(ws.g.head(ws.n), dual_u.head(ws.n));
   dual_lambda.head(ws.k).noalias() = ws.Q.topLeftCorner(ws.n, ws.k).transpose() * dual_u.head(ws.n);
-  ws.T.topLeftCorner(ws.k, ws.k).triangularView<Eigen::Upper>().solveInPlace(dual_lambda.head(ws.k));
+  solve_t(ws, ws.k, dual_lambda.data());
   const double dual_tol = ws.settings->dual_tolerance * std::clamp(dual_scale, kDualScaleFloor, 1.0);
   for (Index c = 0; c < ws.k; ++c) {
     const Index row = ws.active_row[static_cast<std::size_t>(c)];
