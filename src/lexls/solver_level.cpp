@@ -136,17 +136,22 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       // Ratio test over the inactive rows of [0, checked_end).
       rows_times(ws, checked_end, ws.dx, ws.dy);
       // The hard rows first (the line search needs their bound), then the rest: the same
-      // answer as one pass over [0, checked_end), ties going to the smallest index.
+      // answer as one pass over [0, checked_end), ties going to the smallest index. The rest is
+      // the level's rows (checked_end = end but for the least-norm level, which has none), which a
+      // line search tests itself.
       const Index hard_end = std::min(begin, checked_end);
       double alpha = 1.0;
       Index blocking = -1;
       bool at_upper = false;
       ratio_test(0, hard_end, dx_norm, &alpha, &blocking, &at_upper);
-      if (!least_norm && !bland && line_search(begin, end, rr, dx_norm, alpha, blocking, at_upper)) {
+      const bool searched = !least_norm && !bland;
+      if (searched && line_search(begin, end, rr, dx_norm, alpha, blocking, at_upper)) {
         exact_landed = false;
         continue;
       }
-      ratio_test(hard_end, checked_end, dx_norm, &alpha, &blocking, &at_upper);
+      // A line search that found no breakpoint has tested the rest, the level's rows [begin, end),
+      // as the ratio test would (each row's step_to_bound against the same alpha): none blocks.
+      if (!searched) ratio_test(hard_end, checked_end, dx_norm, &alpha, &blocking, &at_upper);
       ws.x.head(ws.n) += alpha * ws.dx.head(ws.n);
       ws.y.head(checked_end) += alpha * ws.dy.head(checked_end);
       if (!least_norm) ws.d.head(rr) *= (1.0 - alpha);
@@ -695,22 +700,36 @@ bool LevelSolver::step_goes_down(Index rr) const {
   return reducible <= kDeadStepFloor * level_sq;
 }
 
+// The step α_i ≥ 0 along dx (dy = A dx) at which row i reaches the bound it moves toward
+// (*upper_side: its upper one), the one rule of the ratio test and of the line search's
+// breakpoints; false when it moves toward neither: a rate |dy_i| not above
+// 10 rank_tolerance ‖a_i‖ ‖dx‖ (rounding of a direction along the row's null space), or toward an
+// infinite bound.
+inline bool LevelSolver::step_to_bound(Index i, double dx_norm, double* a_i, bool* upper_side) const {
+  const double rate = ws.dy[i];
+  const double threshold = 10.0 * ws.settings->rank_tolerance * ws.row_norm[i] * dx_norm;
+  if (rate > threshold && ws.up[i] < kInfinity) {
+    *a_i = std::max(0.0, (ws.up[i] - ws.y[i]) / rate);
+    *upper_side = true;
+    return true;
+  }
+  if (rate < -threshold && ws.lo[i] > -kInfinity) {
+    *a_i = std::max(0.0, (ws.lo[i] - ws.y[i]) / rate);
+    *upper_side = false;
+    return true;
+  }
+  return false;
+}
+
 // The rows of the level [begin, end) that the step along dx (dy = A dx) takes to a bound before
 // alpha_cap: ws.breakpoints[0, count), in no order (crossing_minimum orders what it reads).
 Index LevelSolver::level_breakpoints(Index begin, Index end, double dx_norm, double alpha_cap) {
   Index count = 0;
   for (Index i = begin; i < end; ++i) {
     if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
-    const double rate = ws.dy[i];
-    const double threshold = 10.0 * ws.settings->rank_tolerance * ws.row_norm[i] * dx_norm;
     double a_i = 0.0;
-    if (rate > threshold && ws.up[i] < kInfinity) {
-      a_i = std::max(0.0, (ws.up[i] - ws.y[i]) / rate);
-    } else if (rate < -threshold && ws.lo[i] > -kInfinity) {
-      a_i = std::max(0.0, (ws.lo[i] - ws.y[i]) / rate);
-    } else {
-      continue;
-    }
+    bool upper_side = false;
+    if (!step_to_bound(i, dx_norm, &a_i, &upper_side)) continue;
     if (a_i < alpha_cap) ws.breakpoints[static_cast<std::size_t>(count++)] = {a_i, i};
   }
   return count;
@@ -762,7 +781,8 @@ double LevelSolver::crossing_minimum(Index count, double lin, double quad, doubl
 // the level that cross a bound just add a term, so the step goes to the minimum of that
 // function (or to the first row of a level above that blocks), and every row it crossed joins
 // W at once. Returns false, having changed nothing, when no row of this level would block
-// before the full step or the hard rows; the plain ratio test then takes over.
+// before the full step or the hard rows (no breakpoint): the step is then the hard rows' ratio
+// test's, which no row of the level can block (iterate tests them no further).
 // alpha_hard, blocking_hard, hard_upper: the ratio test's answer over the hard rows [0, begin).
 bool LevelSolver::line_search(Index begin, Index end, Index rr, double dx_norm, double alpha_hard,
                               Index blocking_hard, bool hard_upper) {
@@ -796,18 +816,9 @@ void LevelSolver::ratio_test(Index from, Index to, double dx_norm, double* alpha
                              bool* at_upper) const {
   for (Index i = from; i < to; ++i) {
     if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
-    const double rate = ws.dy[i];
-    const double threshold = 10.0 * ws.settings->rank_tolerance * ws.row_norm[i] * dx_norm;
     double a_i = 0.0;
     bool upper_side = false;
-    if (rate > threshold && ws.up[i] < kInfinity) {
-      a_i = std::max(0.0, (ws.up[i] - ws.y[i]) / rate);
-      upper_side = true;
-    } else if (rate < -threshold && ws.lo[i] > -kInfinity) {
-      a_i = std::max(0.0, (ws.lo[i] - ws.y[i]) / rate);
-    } else {
-      continue;
-    }
+    if (!step_to_bound(i, dx_norm, &a_i, &upper_side)) continue;
     if (a_i < *alpha) {
       *alpha = a_i;
       *blocking = i;
