@@ -12,6 +12,51 @@
 
 namespace crowdwalk::lexls::detail {
 
+namespace {
+
+// The step α_i ≥ 0 along dx (dy = A dx) at which row i reaches the bound it moves toward
+// (upper_side: its upper one): the one rule of the ratio test and of the line search's
+// breakpoints. None when it moves toward neither: a rate |dy_i| not above
+// 10 rank_tolerance ‖a_i‖ ‖dx‖ (rounding of a direction along the row's null space), or toward an
+// infinite bound. The workspace's arrays are read through pointers taken once a scan (the
+// compiler reloads them from ws at every row, not knowing that the scan's stores leave them).
+struct BoundSteps {
+  const double* dy;
+  const double* y;
+  const double* lo;
+  const double* up;
+  const double* row_norm;
+  double rate_scale;  // 10 rank_tolerance: the threshold is (10 rank_tolerance ‖a_i‖) ‖dx‖, so rounded
+  double dx_norm;
+
+  BoundSteps(const Workspace& ws, double norm)
+      : dy(ws.dy.data()),
+        y(ws.y.data()),
+        lo(ws.lo.data()),
+        up(ws.up.data()),
+        row_norm(ws.row_norm.data()),
+        rate_scale(10.0 * ws.settings->rank_tolerance),
+        dx_norm(norm) {}
+
+  bool step(Index i, double* a_i, bool* upper_side) const {
+    const double rate = dy[i];
+    const double threshold = rate_scale * row_norm[i] * dx_norm;
+    if (rate > threshold && up[i] < kInfinity) {
+      *a_i = std::max(0.0, (up[i] - y[i]) / rate);
+      *upper_side = true;
+      return true;
+    }
+    if (rate < -threshold && lo[i] > -kInfinity) {
+      *a_i = std::max(0.0, (lo[i] - y[i]) / rate);
+      *upper_side = false;
+      return true;
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
 // ------------------------------------------------------------------ one level
 // Minimizes ‖v‖² of the rows [begin, end) over the current affine set (see the file comment).
 Status LevelSolver::solve_level(Index begin, Index end, std::span<const RowState> guess) {
@@ -150,7 +195,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
         continue;
       }
       // A line search that found no breakpoint has tested the rest, the level's rows [begin, end),
-      // as the ratio test would (each row's step_to_bound against the same alpha): none blocks.
+      // as the ratio test would (each row's BoundSteps::step against the same alpha): none blocks.
       if (!searched) ratio_test(hard_end, checked_end, dx_norm, &alpha, &blocking, &at_upper);
       ws.x.head(ws.n) += alpha * ws.dx.head(ws.n);
       ws.y.head(checked_end) += alpha * ws.dy.head(checked_end);
@@ -700,37 +745,19 @@ bool LevelSolver::step_goes_down(Index rr) const {
   return reducible <= kDeadStepFloor * level_sq;
 }
 
-// The step α_i ≥ 0 along dx (dy = A dx) at which row i reaches the bound it moves toward
-// (*upper_side: its upper one), the one rule of the ratio test and of the line search's
-// breakpoints; false when it moves toward neither: a rate |dy_i| not above
-// 10 rank_tolerance ‖a_i‖ ‖dx‖ (rounding of a direction along the row's null space), or toward an
-// infinite bound.
-inline bool LevelSolver::step_to_bound(Index i, double dx_norm, double* a_i, bool* upper_side) const {
-  const double rate = ws.dy[i];
-  const double threshold = 10.0 * ws.settings->rank_tolerance * ws.row_norm[i] * dx_norm;
-  if (rate > threshold && ws.up[i] < kInfinity) {
-    *a_i = std::max(0.0, (ws.up[i] - ws.y[i]) / rate);
-    *upper_side = true;
-    return true;
-  }
-  if (rate < -threshold && ws.lo[i] > -kInfinity) {
-    *a_i = std::max(0.0, (ws.lo[i] - ws.y[i]) / rate);
-    *upper_side = false;
-    return true;
-  }
-  return false;
-}
-
 // The rows of the level [begin, end) that the step along dx (dy = A dx) takes to a bound before
 // alpha_cap: ws.breakpoints[0, count), in no order (crossing_minimum orders what it reads).
 Index LevelSolver::level_breakpoints(Index begin, Index end, double dx_norm, double alpha_cap) {
+  const BoundSteps steps(ws, dx_norm);
+  const Row* status = ws.status.data();
+  std::pair<double, Index>* breakpoints = ws.breakpoints.data();
   Index count = 0;
   for (Index i = begin; i < end; ++i) {
-    if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
+    if (status[i] != Row::kInactive) continue;
     double a_i = 0.0;
     bool upper_side = false;
-    if (!step_to_bound(i, dx_norm, &a_i, &upper_side)) continue;
-    if (a_i < alpha_cap) ws.breakpoints[static_cast<std::size_t>(count++)] = {a_i, i};
+    if (!steps.step(i, &a_i, &upper_side)) continue;
+    if (a_i < alpha_cap) breakpoints[count++] = {a_i, i};
   }
   return count;
 }
@@ -814,11 +841,12 @@ bool LevelSolver::line_search(Index begin, Index end, Index rr, double dx_norm, 
 // ties, which is also Bland's rule).
 void LevelSolver::ratio_test(Index from, Index to, double dx_norm, double* alpha, Index* blocking,
                              bool* at_upper) const {
+  const BoundSteps steps(ws, dx_norm);
   for (Index i = from; i < to; ++i) {
     if (ws.status[static_cast<std::size_t>(i)] != Row::kInactive) continue;
     double a_i = 0.0;
     bool upper_side = false;
-    if (!step_to_bound(i, dx_norm, &a_i, &upper_side)) continue;
+    if (!steps.step(i, &a_i, &upper_side)) continue;
     if (a_i < *alpha) {
       *alpha = a_i;
       *blocking = i;

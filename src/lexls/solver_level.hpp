@@ -75,7 +75,6 @@ class LevelSolver {
   [[nodiscard]] double crossing_minimum(Index count, double lin, double quad, double alpha_cap, Index* crossed);
   bool line_search(Index begin, Index end, Index rr, double dx_norm, double alpha_hard, Index blocking_hard,
                    bool hard_upper);
-  [[nodiscard]] bool step_to_bound(Index i, double dx_norm, double* a_i, bool* upper_side) const;
   void ratio_test(Index from, Index to, double dx_norm, double* alpha, Index* blocking, bool* at_upper) const;
   void take_blocking(Index begin, Index end, Index blocking, bool at_upper, bool update_r);
   void note_step(double length);
