@@ -11,8 +11,14 @@
     compare.py noise RUNS_CSV       (the 18-cell mean |ours - paper| of Tables IV(a) and V(a) against
                                      what two samples of the same rates give: independent cells, and
                                      our crowds shared by every cell)
-    compare.py same RUNS_A RUNS_B   (every run of A is in B with the same run id and the same row,
-                                     apart from run_index and the solver's timings)
+    compare.py same RUNS_A RUNS_B [--rounding REL] [--absolute ABS] [--ignore COLUMN,...] [--columns COLUMNS_JSON]
+                                    (every run of A is in B with the same run id and the same row,
+                                     apart from run_index and the declared timing fields; a RUNS
+                                     may be a sweep's --out folder; --rounding, --absolute: numbers
+                                     within REL relative or ABS absolute difference are rounding,
+                                     listed but not a failure;
+                                     --ignore: more columns left out, e.g. iterations_median,
+                                     iterations_max when two solvers take different paths)
     Every command takes --crowds N first: only the runs of crowds 0..N-1 (for `same`, of A); and
     --where COLUMN=VALUE (repeatable, after --crowds): only the runs whose COLUMN equals VALUE (as a
     number when both are numbers, e.g. d0=0.6), for example one candidate of a sweep with a d0 axis.
@@ -27,6 +33,8 @@ relaxed-collisions): failure rate with its 95 % Wilson interval, collisions / fa
 and person velocities at collision, and the two-proportion test of ours against the paper's
 (ours with its n runs per cell, the paper's taken as 100, pooled z, two-sided); then the mean |ours - paper| over the nine
 cells and the number of cells significantly different at alpha = 0.01.
+`same`: the timings left out are the run fields the column list (found as for `tables`) declares
+of kind timing, so that a new timing column needs no change here.
 `noise`: two bootstraps of the headline distance under "the paper and we measure the same rates".
 In each cell the common rate p_c is estimated by pooling ours and the paper's (k + k_paper) / (n + 100),
 and the paper's side is always a binomial sample of 100 drawn from p_c. Our side is either
@@ -72,6 +80,12 @@ PER_CROWD = "per crowd"
 ALPHA = 0.01
 
 
+def bad_input(message):
+    """Exit 2 with the message on stderr: an argument or an input file is not what was expected."""
+    print(message if message.startswith("compare.py") else f"compare.py: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def wilson(k, n, z=1.959963984540054):
     if n == 0:
         return (0.0, 1.0)
@@ -104,31 +118,41 @@ def num(s):
     return float(s)
 
 
-def settings_of(runs_csv, columns):
-    """The declared settings that are not per crowd, in their runs.csv order."""
+def declared_columns(runs_csv, columns):
+    """The declared column list `crowdwalk columns` writes (its settings and run fields): the file
+    `columns` (--columns), else report/columns.json beside RUNS_CSV (written by `crowdwalk report`),
+    else the output of `$CROWDWALK columns` (default: this checkout's build)."""
     if columns is None:
         beside = os.path.join(os.path.dirname(os.path.abspath(runs_csv)), "report", "columns.json")
         if os.path.exists(beside):
             columns = beside
     if columns is not None:
         with open(columns, encoding="utf-8") as f:
-            declared = json.load(f)["settings"]
-    else:
-        here = os.path.dirname(os.path.abspath(__file__))
-        exe = os.environ.get("CROWDWALK", os.path.join(here, "..", "..", "build", "apps", "crowdwalk", "crowdwalk"))
-        try:
-            out = subprocess.run([exe, "columns"], check=True, capture_output=True, text=True).stdout
-        except (OSError, subprocess.CalledProcessError) as e:
-            sys.exit(f"compare.py: expected the column list: --columns FILE, report/columns.json beside {runs_csv} "
-                     f"or the program `{exe} columns` (set CROWDWALK), got {e}")
-        declared = json.loads(out)["settings"]
-    return [s["name"] for s in declared if s["role"] != PER_CROWD]
+            return json.load(f)
+    here = os.path.dirname(os.path.abspath(__file__))
+    exe = os.environ.get("CROWDWALK", os.path.join(here, "..", "..", "build", "apps", "crowdwalk", "crowdwalk"))
+    try:
+        out = subprocess.run([exe, "columns"], check=True, capture_output=True, text=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        bad_input(f"compare.py: expected the column list: --columns FILE, report/columns.json beside {runs_csv} "
+                 f"or the program `{exe} columns` (set CROWDWALK), got {e}")
+    return json.loads(out)
+
+
+def settings_of(runs_csv, columns):
+    """The declared settings that are not per crowd, in their runs.csv order."""
+    return [s["name"] for s in declared_columns(runs_csv, columns)["settings"] if s["role"] != PER_CROWD]
+
+
+def timing_fields(runs_csv, columns):
+    """The run fields declared as timings (measured wall time, not simulated)."""
+    return [f["name"] for f in declared_columns(runs_csv, columns)["run_fields"] if f["kind"] == "timing"]
 
 
 def tables(rows, strategy, by, settings):
     rows = [r for r in rows if r["strategy"] == strategy]
     if not rows:
-        sys.exit(f"no runs of {strategy}")
+        bad_input(f"no runs of {strategy}")
     present = [c for c in settings if c in rows[0]]
     if by is None:
         by = [c for c in present if c not in ("strategy", "position_error", "velocity_error")
@@ -440,13 +464,13 @@ def failing_crowds(rows, cells):
             continue
         i = where[int(r["crowd_index"])]
         if i in seen[key]:
-            sys.exit(f"noise: crowd {r['crowd_index']} appears twice in the cell {key}: expected one run per crowd")
+            bad_input(f"noise: crowd {r['crowd_index']} appears twice in the cell {key}: expected one run per crowd")
         seen[key].add(i)
         if r["outcome"] in ("collision", "fall"):
             failing[key].append(i)
     for key, s in seen.items():
         if len(s) != len(crowds):
-            sys.exit(f"noise: the cell {key} has {len(s)} of the {len(crowds)} crowds: expected every crowd in every cell")
+            bad_input(f"noise: the cell {key} has {len(s)} of the {len(crowds)} crowds: expected every crowd in every cell")
     return crowds, failing
 
 
@@ -483,7 +507,7 @@ def bootstrap(rows, draws=20000, seed=20161115, clustered=True):
 def noise(rows, draws=20000, seed=20161115):
     cells = paper_cells(rows)
     if not cells:
-        sys.exit("no runs in the published cells of Tables IV(a) and V(a)")
+        bad_input("no runs in the published cells of Tables IV(a) and V(a)")
     observed = sum(abs(100 * k / n - rate) for k, n, rate in cells.values()) / len(cells)
     tables_present = " and ".join(TABLE_NAME[s] for s in PAPER if any(key[0] == s for key in cells))
     print(f"cells: {len(cells)} ({tables_present}, ours n = {sorted({n for _, n, _ in cells.values()})}, paper 100)")
@@ -498,30 +522,83 @@ def noise(rows, draws=20000, seed=20161115):
               f"above 5 points: {sum(s > 5.0 for s in samples) / draws:.3f}")
 
 
-IGNORED_IN_SAME = ("run_index", "solve_time_median_us", "solve_time_p95_us", "solve_time_max_us",
-                   "cycle_time_median_us")
+def relative_difference(a, b):
+    """|a - b| / max(|a|, |b|) for two numbers (0 when equal), None when either is not a number."""
+    try:
+        x, y = float(a), float(b)
+    except ValueError:
+        return None
+    if x == y:
+        return 0.0
+    if not (math.isfinite(x) and math.isfinite(y)):
+        return math.inf
+    return abs(x - y) / max(abs(x), abs(y))
 
 
-def same(rows_a, rows_b):
-    """Every run of A is in B under the same run id, with equal values in the columns both have
-    (except run_index and the solver's timings, which are measured, not simulated)."""
+def same(rows_a, rows_b, ignored, rounding=0.0, absolute=0.0):
+    """Every run of A is in B under the same run id, with equal values in the columns both have but
+    `ignored` (run_index and the declared timings: measured, not simulated). A difference between
+    two numbers within `rounding` relative (|a - b| / max(|a|, |b|)) or within `absolute` (|a - b|:
+    for values that are zero but for rounding) is a rounding difference; a column with only those
+    is listed, not a failure. Prints, per column that differs, the runs it differs in and its
+    largest relative and absolute differences (over the differences that are not rounding, when
+    the column has any)."""
     by_id = {r["run_id"]: r for r in rows_b}
-    missing, differ = [], []
+    missing = []
+    runs_of, rel_of, abs_of, text_of = defaultdict(list), defaultdict(float), defaultdict(float), set()
+    beyond = set()  # the columns with a difference that is not rounding
     for r in rows_a:
         b = by_id.get(r["run_id"])
         if b is None:
             missing.append(r["run_id"])
             continue
-        cols = [c for c in r if c in b and c not in IGNORED_IN_SAME and r[c] != b[c]]
-        if cols:
-            differ.append((r["run_id"], cols))
-    common = [c for c in rows_a[0] if c in rows_b[0] and c not in IGNORED_IN_SAME] if rows_a and rows_b else []
-    print(f"runs of A: {len(rows_a)}; in B with the same run id: {len(rows_a) - len(missing)}; "
-          f"of those, equal in all {len(common)} compared columns: {len(rows_a) - len(missing) - len(differ)}")
-    for run_id, cols in differ[:10]:
-        print(f"  {run_id} differs in {', '.join(cols)}")
-    if missing or differ:
+        for c in r:
+            if c not in b or c in ignored or r[c] == b[c]:
+                continue
+            runs_of[c].append(r["run_id"])
+            rel = relative_difference(r[c], b[c])
+            if rel is None:
+                text_of.add(c)
+                continue
+            gap = abs(float(r[c]) - float(b[c]))
+            if not (rel <= rounding or gap <= absolute):
+                if c not in beyond:
+                    rel_of[c], abs_of[c] = 0.0, 0.0
+                beyond.add(c)
+            elif c in beyond:
+                continue
+            rel_of[c] = max(rel_of[c], rel)
+            abs_of[c] = max(abs_of[c], gap)
+    common = [c for c in rows_a[0] if c in rows_b[0] and c not in ignored] if rows_a and rows_b else []
+    failing = [c for c in runs_of if c in text_of or c in beyond]
+    differing_runs = {run for c in failing for run in runs_of[c]}
+    found = len(rows_a) - len(missing)
+    print(f"runs of A: {len(rows_a)}; in B with the same run id: {found}; "
+          f"of those, equal in all {len(common)} compared columns: {found - len({x for v in runs_of.values() for x in v})}"
+          + (f"; equal up to rounding (relative {rounding:g}, absolute {absolute:g}): {found - len(differing_runs)}"
+             if rounding > 0 or absolute > 0 else ""))
+    for c in [c for c in common if c in runs_of]:
+        kind = ("not numbers" if c in text_of else
+                f"largest difference {rel_of[c]:.3g} relative, {abs_of[c]:.3g} absolute")
+        verdict = "" if c in failing else " (rounding)"
+        print(f"  {c}: differs in {len(runs_of[c])} runs ({kind}){verdict}, e.g. {runs_of[c][0]}")
+    if missing:
+        print(f"  missing from B: {len(missing)} runs, e.g. {missing[0]}")
+    if missing or failing:
         sys.exit(1)
+
+
+def runs_path(path):
+    """A runs.csv, or a sweep's --out folder holding one."""
+    return os.path.join(path, "runs.csv") if os.path.isdir(path) else path
+
+
+def is_number(text):
+    try:
+        float(text)
+        return True
+    except ValueError:
+        return False
 
 
 def read_joined(paths):
@@ -530,7 +607,7 @@ def read_joined(paths):
     for path in paths.split("+"):
         for r in read(path):
             if r["run_id"] in seen:
-                sys.exit(f"compare.py: {path}: expected each run once over {paths}, got run id {r['run_id']} again")
+                bad_input(f"compare.py: {path}: expected each run once over {paths}, got run id {r['run_id']} again")
             seen.add(r["run_id"])
             rows.append(r)
     return rows
@@ -542,7 +619,7 @@ def first_crowds(rows, value):
     except ValueError:
         n = -1
     if n < 1:
-        sys.exit(f"--crowds: expected a number of crowds >= 1, got '{value}'")
+        bad_input(f"--crowds: expected a number of crowds >= 1, got '{value}'")
     return [r for r in rows if int(r["crowd_index"]) < n]
 
 
@@ -550,9 +627,9 @@ def where_equal(rows, condition):
     """The rows whose column equals the value of condition "COLUMN=VALUE" (numerically when both parse)."""
     column, sep, value = condition.partition("=")
     if not sep or not column:
-        sys.exit(f"--where: expected COLUMN=VALUE, got '{condition}'")
+        bad_input(f"--where: expected COLUMN=VALUE, got '{condition}'")
     if rows and column not in rows[0]:
-        sys.exit(f"--where: expected a column of runs.csv, got '{column}'")
+        bad_input(f"--where: expected a column of runs.csv, got '{column}'")
 
     def equal(text):
         try:
@@ -570,7 +647,7 @@ def main(argv):
         conditions.append(argv[2])
         argv = argv[:1] + argv[3:]
     if len(argv) < 3 or argv[1] not in ("tables", "fig4", "claims", "early", "falls", "noise", "same"):
-        sys.exit(__doc__)
+        bad_input(__doc__.strip())
 
     def load(path):
         rows = read_joined(path)
@@ -579,13 +656,40 @@ def main(argv):
         for condition in conditions:
             rows = where_equal(rows, condition)
         return rows
-    if argv[1] in ("falls", "same"):
+    if argv[1] == "same":  # --crowds and --where select A's runs: a larger sweep's first crowds
+        if len(argv) < 4:
+            bad_input(__doc__.strip())
+        a, b = runs_path(argv[2]), "+".join(runs_path(p) for p in argv[3].split("+"))
+        rounding, absolute, extra, columns, args = 0.0, 0.0, [], None, argv[4:]
+        while args:
+            if len(args) < 2:
+                bad_input(f"compare.py same: expected a value after {args[0]}")
+            if args[0] == "--rounding":
+                rounding = float(args[1]) if is_number(args[1]) else -1.0
+                if not (0.0 <= rounding < 1.0):
+                    bad_input(f"compare.py same: --rounding: expected a relative difference in [0, 1), got '{args[1]}'")
+            elif args[0] == "--absolute":
+                absolute = float(args[1]) if is_number(args[1]) else -1.0
+                if not (0.0 <= absolute < math.inf):
+                    bad_input(f"compare.py same: --absolute: expected a difference >= 0, got '{args[1]}'")
+            elif args[0] == "--ignore":
+                extra = [c for c in args[1].split(",") if c]
+            elif args[0] == "--columns":
+                columns = args[1]
+            else:
+                bad_input(f"compare.py same: unknown argument {args[0]}")
+            args = args[2:]
+        rows_a, rows_b = load(a), read_joined(b)
+        known = set(rows_a[0]) if rows_a else set()
+        unknown = [c for c in extra if c not in known]
+        if unknown:
+            bad_input(f"compare.py same: --ignore: expected columns of {a}, got {', '.join(unknown)}")
+        same(rows_a, rows_b, ["run_index"] + timing_fields(a, columns) + extra, rounding, absolute)
+        return
+    if argv[1] == "falls":
         if len(argv) != 4:
-            sys.exit(__doc__)
-        if argv[1] == "same":  # --crowds and --where select A's runs: a larger sweep's first crowds
-            same(load(argv[2]), read_joined(argv[3]))
-        else:
-            falls(load(argv[2]), load(argv[3]))
+            bad_input(__doc__.strip())
+        falls(load(argv[2]), load(argv[3]))
         return
     rows = load(argv[2])
     if argv[1] == "early":
@@ -599,7 +703,7 @@ def main(argv):
         while args:  # --where-r 6,8 --where-speed 1,1.5: a subset of the runs
             column = {"--where-r": "fov_radius", "--where-speed": "crowd_speed"}.get(args[0])
             if column is None:
-                sys.exit(f"unknown argument {args[0]}")
+                bad_input(f"unknown argument {args[0]}")
             keep = {float(x) for x in args[1].split(",")}
             rows = [r for r in rows if num(r[column]) in keep]
             args = args[2:]
@@ -621,7 +725,7 @@ def main(argv):
         elif args[0] == "--columns":
             columns = args[1]
         else:
-            sys.exit(f"unknown argument {args[0]}")
+            bad_input(f"unknown argument {args[0]}")
         args = args[2:]
     tables(rows, strategy, by, settings_of(argv[2], columns) if by is None else [])
 

@@ -9,7 +9,7 @@ sim::trace_columns(), RunSpec, cells.csv). This checks, and fails naming the dif
   and `crowdwalk columns --settings-markdown` (the settings, run_spec.hpp);
 - scripts/report/plots.py: no hand-written settings list (it reads columns.json), every runs/cells
   column it reads is declared;
-- scripts/fidelity/compare.py: no hand-written settings list (it reads columns.json or
+- scripts/fidelity/compare.py: no hand-written settings or timing list (it reads columns.json or
   `crowdwalk columns`), every runs.csv column it reads is declared;
 - scripts/figure/run_figure.py: every summary.json key and trace.csv column it reads is declared;
 - tests/viewer/make_run.py: the run folder it writes has declared trace.csv columns (in the
@@ -68,6 +68,8 @@ def main():
     fid = open(os.path.join(a.source, "scripts/fidelity/compare.py"), encoding="utf-8").read()
     check(re.search(r"^SETTINGS = \[\s*[^\]\s]", fid, re.M) is None,
           "fidelity/compare.py: a hand-written SETTINGS list (the settings come from `crowdwalk columns`)")
+    check(re.search(r"[\"'](solve|cycle)_time_\w*[\"']", fid) is None,
+          "fidelity/compare.py: a hand-written timing column (`same` takes the timings from `crowdwalk columns`, kind timing)")
     for name in sorted(set(re.findall(r'\br\[["\'](\w+)["\']\]', fid))):
         check(name in cols["runs_csv"], "fidelity/compare.py reads runs.csv column '%s', declared nowhere" % name)
 

@@ -119,19 +119,68 @@ for is_clustered, closed in ((False, independent), (True, clustered)):
     print(f"ok: {'clustered' if is_clustered else 'independent'} variance of the signed mean {var:.3f}, "
           f"closed form {closed:.3f}")
 
-# `same`: a sweep against itself (a timing may differ) passes; one changed outcome fails.
-rows = [dict(r, run_id=f"id{i}", run_index=str(i), solve_time_max_us=str(i)) for i, r in enumerate(nested)]
+# `same`: a sweep against itself (a timing may differ) passes; one changed outcome fails; a number
+# changed within --rounding passes (listed), beyond it fails; a text column never passes by rounding.
+def same_exit(rows_a, rows_b, ignored, rounding=0.0, absolute=0.0):
+    out = io.StringIO()
+    try:
+        with contextlib.redirect_stdout(out):
+            compare.same(rows_a, rows_b, ignored, rounding, absolute)
+    except SystemExit as e:
+        return e.code, out.getvalue()
+    return 0, out.getvalue()
+
+
+ignored = ["run_index", "solve_time_max_us"]
+rows = [dict(r, run_id=f"id{i}", run_index=str(i), solve_time_max_us=str(i), min_distance=str(0.5 + i / 7))
+        for i, r in enumerate(nested)]
 other = [dict(r, run_index=str(i + 7), solve_time_max_us="0") for i, r in enumerate(rows)]
-with contextlib.redirect_stdout(io.StringIO()):
-    compare.same(rows, other)
-other[5] = dict(other[5], outcome="fall" if other[5]["outcome"] != "fall" else "success")
-try:
-    with contextlib.redirect_stdout(io.StringIO()):
-        compare.same(rows, other)
-    fail("`same` accepts a row whose outcome differs")
-except SystemExit as e:
-    if e.code != 1:
-        fail(f"`same` on a changed row: expected exit 1, got {e.code}")
+if same_exit(rows, other, ignored)[0] != 0:
+    fail("`same` refuses a sweep whose only differences are run_index and a timing")
+code, text = same_exit(rows, other, ["run_index"])
+if code != 1 or "solve_time_max_us: differs in" not in text:
+    fail(f"`same` with the timing not ignored: expected exit 1 naming solve_time_max_us, got {code}: {text}")
+changed = [dict(r) for r in other]
+changed[5] = dict(changed[5], outcome="fall" if changed[5]["outcome"] != "fall" else "success")
+for rounding in (0.0, 0.5):
+    code, text = same_exit(rows, changed, ignored, rounding)
+    if code != 1 or "outcome: differs in 1 runs (not numbers)" not in text:
+        fail(f"`same` on a changed outcome, rounding {rounding}: expected exit 1 naming it, got {code}: {text}")
+nudged = [dict(r) for r in other]
+x = float(rows[3]["min_distance"])
+nudged[3] = dict(nudged[3], min_distance=repr(x * (1 + 3e-9)))
+code, text = same_exit(rows, nudged, ignored)
+if code != 1 or "min_distance: differs in 1 runs" not in text:
+    fail(f"`same` on a nudged number without --rounding: expected exit 1, got {code}: {text}")
+code, text = same_exit(rows, nudged, ignored, 1e-8)
+if code != 0 or "(rounding)" not in text or "largest difference 3e-09 relative" not in text:
+    fail(f"`same --rounding 1e-8` on a number 3e-9 off: expected a pass listing the rounding, got {code}: {text}")
+if same_exit(rows, nudged, ignored, 1e-9)[0] != 1:
+    fail("`same --rounding 1e-9` accepts a number 3e-9 relative off")
+zero = [dict(r, max_cop_violation="0") for r in rows]
+tiny = [dict(r) for r in zero]
+tiny[2] = dict(tiny[2], max_cop_violation="3.9e-12")
+if same_exit(zero, tiny, ignored, 1e-5)[0] != 1:
+    fail("`same --rounding 1e-5` accepts 0 against 3.9e-12 (relative difference 1)")
+code, text = same_exit(zero, tiny, ignored, 1e-5, 4e-12)
+if code != 0 or "max_cop_violation: differs in 1 runs" not in text:
+    fail(f"`same --absolute 4e-12` on 0 against 3.9e-12: expected a pass listing it, got {code}: {text}")
+missing = other[:-1]
+code, text = same_exit(rows, missing, ignored)
+if code != 1 or "missing from B: 1 runs" not in text:
+    fail(f"`same` with a run missing from B: expected exit 1, got {code}: {text}")
+
+# The timings left out are the declared ones: read from the column list beside a report.
+import json, tempfile
+with tempfile.TemporaryDirectory() as tmp:
+    os.makedirs(os.path.join(tmp, "report"))
+    with open(os.path.join(tmp, "report", "columns.json"), "w") as f:
+        json.dump({"settings": [], "run_fields": [{"name": "outcome", "kind": "result"},
+                                                    {"name": "solve_time_max_us", "kind": "timing"},
+                                                    {"name": "cycle_time_median_us", "kind": "timing"}]}, f)
+    got = compare.timing_fields(os.path.join(tmp, "runs.csv"), None)
+    if got != ["solve_time_max_us", "cycle_time_median_us"]:
+        fail(f"timing_fields from report/columns.json: expected the two declared timings, got {got}")
 print("ok: same")
 
 # "+"-joined runs files read as one; a run given twice is refused.
@@ -146,12 +195,14 @@ with tempfile.TemporaryDirectory() as tmp:
             w.writerows(part)
     if [r["run_id"] for r in compare.read_joined("+".join(paths))] != [r["run_id"] for r in rows]:
         fail("a+b does not read as the rows of a then b")
+    err = io.StringIO()
     try:
-        compare.read_joined(paths[0] + "+" + paths[0])
+        with contextlib.redirect_stderr(err):
+            compare.read_joined(paths[0] + "+" + paths[0])
         fail("a+a is accepted")
     except SystemExit as e:
-        if "again" not in str(e.code):
-            fail(f"a+a: expected an error naming the repeated run, got {e.code}")
+        if e.code != 2 or "again" not in err.getvalue():
+            fail(f"a+a: expected exit 2 and an error naming the repeated run, got {e.code}: {err.getvalue()}")
 print("ok: joined runs files")
 
 # --where COLUMN=VALUE: one candidate of a sweep with a d0 axis, compared as numbers ("0.60" is
@@ -163,10 +214,35 @@ if [r["crowd_index"] for r in compare.where_equal(rows, "d0=0.6")] != ["1", "2"]
 if [r["crowd_index"] for r in compare.where_equal(rows, "error_model=exact")] != ["0", "1", "3"]:
     fail("--where error_model=exact does not select by string")
 for bad, expected in (("collision_d0=0.5", "column of runs.csv"), ("d0", "COLUMN=VALUE")):
+    err = io.StringIO()
     try:
-        compare.where_equal(rows, bad)
+        with contextlib.redirect_stderr(err):
+            compare.where_equal(rows, bad)
         fail(f"--where {bad} is accepted")
     except SystemExit as e:
-        if expected not in str(e.code):
-            fail(f"--where {bad}: expected an error with '{expected}', got {e.code}")
+        if e.code != 2 or expected not in err.getvalue():
+            fail(f"--where {bad}: expected exit 2 and an error with '{expected}', got {e.code}: {err.getvalue()}")
 print("ok: --where")
+
+# `same` from the command line: a bad --rounding or an unknown --ignore column is bad input (exit 2,
+# the message on stderr), not a difference (exit 1).
+import subprocess
+script = os.path.join(here, "..", "..", "scripts", "fidelity", "compare.py")
+with tempfile.TemporaryDirectory() as tmp:
+    runs = os.path.join(tmp, "runs.csv")
+    with open(runs, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["run_index", "run_id", "outcome", "solve_time_max_us"])
+        w.writeheader()
+        w.writerow({"run_index": "0", "run_id": "a", "outcome": "success", "solve_time_max_us": "1"})
+    columns = os.path.join(tmp, "columns.json")
+    with open(columns, "w") as f:
+        json.dump({"settings": [], "run_fields": [{"name": "outcome", "kind": "result"},
+                                                    {"name": "solve_time_max_us", "kind": "timing"}]}, f)
+    for extra, code, text in ((["--rounding", "x"], 2, "--rounding"), (["--rounding", "1.5"], 2, "--rounding"),
+                              (["--ignore", "nope"], 2, "nope"), (["--frobnicate", "1"], 2, "unknown argument"),
+                              ([], 0, "equal in all")):
+        p = subprocess.run([sys.executable, script, "same", tmp, runs, "--columns", columns] + extra,
+                           capture_output=True, text=True)
+        if p.returncode != code or text not in p.stderr + p.stdout:
+            fail(f"same {' '.join(extra)}: expected exit {code} with '{text}', got {p.returncode}: {p.stderr}{p.stdout}")
+print("ok: same's arguments")
