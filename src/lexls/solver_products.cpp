@@ -81,26 +81,30 @@ double eigen_row(const double* u, const double* v, Index n) {
 }  // namespace
 
 void index_packets(Workspace& ws) {
-  // Branch-free (a row's zero packets fall where they may: a test per packet mispredicts often on
-  // rows of scattered nonzeros): each packet's index is written, and kept by advancing `next`,
-  // only where the packet holds a nonzero; a block's union of packets is a bit set, read out in
-  // column order.
+  // Branch-free where it can be (a test per packet mispredicts often on rows of scattered
+  // nonzeros): each row's nonzero packets as bit masks, 64 packets a word, built without a branch;
+  // its packets' indices read out of them (a branch per nonzero packet, and the loop's end); a
+  // block's union of packets is the OR of its rows' masks, read out in column order.
   const Index full = ws.n / kPacket;
   const Index words = (full + 63) / 64;
   std::uint64_t* seen = ws.packet_seen.data();
+  std::int32_t* index = ws.packet_index.data();
   std::int32_t next = 0, next_block = 0;
   for (Index top = 0; top < ws.m; top += kBlockRows) {
     std::fill(seen, seen + words, std::uint64_t{0});
     for (Index i = top; i < std::min(top + kBlockRows, ws.m); ++i) {
       ws.packet_begin[static_cast<std::size_t>(i)] = next;
       const double* row = ws.h->A.row(i).data();
-      for (Index p = 0; p < full; ++p) {
-        std::uint64_t bits = 0;  // the packet's entries' bits but their signs: 0 iff all are ±0
-        for (Index q = 0; q < kPacket; ++q) bits |= std::bit_cast<std::uint64_t>(row[p * kPacket + q]) << 1;
-        const bool any = bits != 0;
-        ws.packet_index[static_cast<std::size_t>(next)] = static_cast<std::int32_t>(p);
-        next += static_cast<std::int32_t>(any);
-        seen[p / 64] |= std::uint64_t{any} << (p % 64);
+      for (Index w = 0; w < words; ++w) {
+        const Index first = w * 64;
+        std::uint64_t mask = 0;  // the row's packets [first, first + 64) that hold a nonzero, a bit each
+        for (Index p = first; p < std::min(full, first + 64); ++p) {
+          std::uint64_t bits = 0;  // the packet's entries' bits but their signs: 0 iff all are ±0
+          for (Index q = 0; q < kPacket; ++q) bits |= std::bit_cast<std::uint64_t>(row[p * kPacket + q]) << 1;
+          mask |= std::uint64_t{bits != 0} << (p - first);
+        }
+        seen[w] |= mask;
+        for (; mask != 0; mask &= mask - 1) index[next++] = static_cast<std::int32_t>(first + std::countr_zero(mask));
       }
     }
     ws.block_begin[static_cast<std::size_t>(top / kBlockRows)] = next_block;
