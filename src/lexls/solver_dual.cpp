@@ -696,8 +696,10 @@ bool DualPath::dual_seed(Index top_end, std::span<const RowState> guess, bool po
     if (point_pending) dual_point();
     return true;
   }
+  // Each round needs only the multipliers (dual_multipliers) to find a wrong sign; x is computed
+  // once, at the round that drops nothing (dual_point_x: the point of the final set).
   for (;;) {
-    dual_point();
+    dual_multipliers();
     double scale = 0.0;
     for (Index c = 0; c < ws.k; ++c) {
       scale = std::max(scale, std::abs(dual_lambda[c]) * ws.row_norm[ws.active_row[static_cast<std::size_t>(c)]]);
@@ -712,7 +714,10 @@ bool DualPath::dual_seed(Index top_end, std::span<const RowState> guess, bool po
         drop = c;
       }
     }
-    if (drop < 0) return true;
+    if (drop < 0) {
+      dual_point_x();
+      return true;
+    }
     if (++ws.info.iterations >= ws.iteration_limit) return false;
     ws.status[static_cast<std::size_t>(ws.active_row[static_cast<std::size_t>(drop)])] = Row::kInactive;
     hard_remove(ws, drop);
@@ -723,16 +728,30 @@ bool DualPath::dual_seed(Index top_end, std::span<const RowState> guess, bool po
 // and their multipliers: with b the active rows' signed bounds (n_c·x = b_c),
 //   x = J₂ J₂ᵀ c + J₁ T⁻ᵀ b,   T λ = T⁻ᵀ b − J₁ᵀ c
 // (in the coordinates u = Lᵀx: the point of the active set nearest the unconstrained minimum).
+// Two halves, which share only d = T⁻ᵀ b − Q̂₁ᵀ ũ_c: dual_multipliers (d, kept in ws.mu, and
+// T λ = d) and dual_point_x (u = ũ_c + Q̂₁ d, x = J₀ u), so that dual_seed, whose rounds before
+// the last need only λ, computes x once.
 void DualPath::dual_point() {
+  dual_multipliers();
+  dual_point_x();
+}
+
+void DualPath::dual_multipliers() {
   for (Index c = 0; c < ws.k; ++c) ws.mu[c] = dual_bound(c);
   ws.T.topLeftCorner(ws.k, ws.k).transpose().triangularView<Eigen::Lower>().solveInPlace(ws.mu.head(ws.k));
   const auto q1 = ws.Q.topLeftCorner(ws.n, ws.k);
   dual_lambda.head(ws.k).noalias() = q1.transpose() * dual_uc.head(ws.n);
   dual_lambda.head(ws.k) = ws.mu.head(ws.k) - dual_lambda.head(ws.k);
-  dual_u.head(ws.n) = dual_uc.head(ws.n);
-  dual_u.head(ws.n).noalias() += q1 * dual_lambda.head(ws.k);  // u = ũ_c + Q̂₁ (T⁻ᵀ b − Q̂₁ᵀ ũ_c)
-  to_x(dual_u.head(ws.n), ws.x.head(ws.n));
+  ws.mu.head(ws.k) = dual_lambda.head(ws.k);  // d, for dual_point_x
   solve_t(ws, ws.k, dual_lambda.data());
+}
+
+// x = J₀ (ũ_c + Q̂₁ d) from the d that dual_multipliers left in ws.mu (ws.mu and the active set
+// not changed since).
+void DualPath::dual_point_x() {
+  dual_u.head(ws.n) = dual_uc.head(ws.n);
+  dual_u.head(ws.n).noalias() += ws.Q.topLeftCorner(ws.n, ws.k) * ws.mu.head(ws.k);
+  to_x(dual_u.head(ws.n), ws.x.head(ws.n));
 }
 
 // Row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign × the

@@ -76,6 +76,8 @@ class DualPath {
   bool dual_join(Index i, double sign);
   bool dual_seed(Index top_end, std::span<const RowState> guess, bool point_pending);
   void dual_point();
+  void dual_multipliers();
+  void dual_point_x();
   bool dual_add(Index p, double sign, double bound);
   [[nodiscard]] double dual_sign(Index c) const;
   [[nodiscard]] double dual_bound(Index c) const;
