@@ -87,7 +87,8 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   Matrix log_q(cap_n, cap_n), log_t(cap_n, cap_n);
   decltype(gram_cols) cols(cap_m, cap_n);
   RowMatrix vals(cap_m, cap_n);
-  std::vector<Index> count(static_cast<std::size_t>(cap_m)), valid(static_cast<std::size_t>(cap_m));
+  std::vector<Index> count(static_cast<std::size_t>(cap_m)), valid(static_cast<std::size_t>(cap_m)),
+      nonzeros(static_cast<std::size_t>(cap_m));
   Paused pause;
   pause.q.resize(cap_n, cap_n);
   pause.t.resize(cap_n, cap_n);
@@ -129,6 +130,7 @@ void DualPath::reserve(Index cap_n, Index cap_m) {
   gram_vals.swap(vals);
   gram_count.swap(count);
   gram_valid.swap(valid);
+  gram_nz.swap(nonzeros);
   std::swap(paused, pause);
   join_count = 0;  // the joins are not kept across a change of capacity
   gram_rows = 0;   // nor the gathered nonzeros
@@ -208,7 +210,6 @@ bool DualPath::dual_factor(Index begin) {
   if (chol_reg > 0.0 && !kept_regularized) lead = 0;
   ws.info.dual_factor_kept = lead;
   auto l = chol_l.topLeftCorner(ws.n, ws.n);
-  dual_c.head(ws.n).noalias() = ws.h->A.middleRows(begin, rows).transpose() * ws.lo.segment(begin, rows);
   if (!kept_regularized) {
     dual_gram(begin, lead);
     chol_reg = 0.0;
@@ -309,7 +310,9 @@ bool DualPath::dual_factor(Index begin) {
   }
   // L and J₀ are those of the previous solve, bit for bit, when every column was kept.
   factor_unchanged = kept_n == ws.n && ws.info.dual_factor_kept == ws.n;
-  // The unconstrained minimum, in u = Lᵀx: ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
+  // The unconstrained minimum, in u = Lᵀx: c = A_Pᵀ b_P (from the rows' nonzeros dual_gram
+  // gathered), ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
+  last_level_transpose_times(begin, ws.lo.data() + begin, dual_c);
   to_u(dual_c.head(ws.n), dual_uc.head(ws.n));
   to_x(dual_uc.head(ws.n), ws.x.head(ws.n));
   ws.q_identity = false;  // Q holds the active basis Q̂₁ from here on
@@ -333,6 +336,8 @@ void DualPath::dual_gram(Index begin, Index lead) {
   }
   const Index kept_rows = lead > 0 ? gram_rows : 0;  // lead = 0: nothing agrees, gather whole
   gram_rows = ws.m - begin;
+  Index entries = 0;  // the rows' nonzeros, or more
+  constexpr Index kCountBeforeLead = -2;  // gram_nz: the kept entries before lead, to count
   // The nonzeros of a[from, to) appended at `count` to the row's entries: blocks of eight
   // zeros skipped, the rest branch-free.
   const auto gather = [&](const double* a, Index from, Index to, Index* cols, double* vals, Index count) {
@@ -349,39 +354,74 @@ void DualPath::dual_gram(Index begin, Index lead) {
     }
     return count;
   };
+  // The kept entries of row r before column lead (columns increasing).
+  const auto kept_before_lead = [&](Index r, const Index* cols) {
+    const Index kept = gram_count[static_cast<std::size_t>(r)];
+    Index p = 0;
+    while (p < kept && cols[p] < lead) ++p;
+    return p;
+  };
   for (Index i = begin; i < ws.m; ++i) {
     const Index r = i - begin;
     Index& valid = gram_valid[static_cast<std::size_t>(r)];
     if (r >= kept_rows) valid = 0;
+    Index& nonzeros = gram_nz[static_cast<std::size_t>(r)];
+    nonzeros = -1;
     const Index sv = ws.simple_var[static_cast<std::size_t>(i)];
     if (sv >= 0) {
       valid = 0;
+      ++entries;
       if (sv >= lead) l(sv, sv) += ws.simple_coef[i] * ws.simple_coef[i];
       continue;
     }
     const double* a = ws.h->A.row(i).data();  // row-major: contiguous
+    Index* cols = gram_cols.row(r).data();
     if (next_nonzero(a, lead, ws.n) == ws.n) {  // nothing in the trailing columns
       valid = std::min(valid, lead);           // its kept entries beyond lead may be stale
+      if (valid == lead) {  // those before lead are all of its nonzeros: counted below if needed
+        nonzeros = kCountBeforeLead;
+        entries += gram_count[static_cast<std::size_t>(r)];  // at least as many
+      } else {
+        entries += ws.n;
+      }
       continue;
     }
-    Index* cols = gram_cols.row(r).data();
     double* vals = gram_vals.row(r).data();
     Index first_trailing = 0;
-    if (lead > 0 && valid >= lead) {  // the kept entries before column lead
-      const Index kept = gram_count[static_cast<std::size_t>(r)];
-      while (first_trailing < kept && cols[first_trailing] < lead) ++first_trailing;
+    if (lead > 0 && valid >= lead) {
+      first_trailing = kept_before_lead(r, cols);
     } else {
       first_trailing = gather(a, 0, lead, cols, vals, 0);
     }
     const Index count = gather(a, lead, ws.n, cols, vals, first_trailing);
     gram_count[static_cast<std::size_t>(r)] = count;
     valid = ws.n;
+    nonzeros = count;
+    entries += count;
     for (Index p = 0; p < count; ++p) {  // column cols[p], rows cols[q] ≥ lead below it
       const Index cp = cols[p];
       const double vp = vals[p];
       for (Index q = std::max(p, first_trailing); q < count; ++q) l(cols[q], cp) += vals[q] * vp;
     }
   }
+  // A_Pᵀ v from these entries (last_level_transpose_times) where the scatter is cheaper than
+  // Eigen's dense product: counted, ~10 instructions an entry and ~20 a row against ~2 an entry
+  // of the dense n × m_P (a controller's last level, 108 rows, ~17 % of its entries nonzero: as
+  // dear; LexLS's 88-variable file: cheaper).
+  const Index rows = gram_rows;
+  gram_sparse = kGatheredProducts && 5 * entries + 10 * rows < rows * ws.n;
+  if (!gram_sparse) return;
+  for (Index r = 0; r < rows; ++r) {
+    Index& nonzeros = gram_nz[static_cast<std::size_t>(r)];
+    if (nonzeros == kCountBeforeLead) nonzeros = kept_before_lead(r, gram_cols.row(r).data());
+  }
+}
+
+void DualPath::last_level_transpose_times(Index begin, const double* v, Vector& out) const {
+  const Index rows = ws.m - begin;
+  GatheredRows gathered{gram_cols.data(), gram_vals.data(), gram_cols.cols(), nullptr};
+  if (gram_rows == rows && gram_sparse) gathered.nz = gram_nz.data();  // dual_gram's, for these rows
+  transpose_times_gathered(ws, begin, rows, gathered, v, out);
 }
 
 // The dual active-set method on the QP above: the factor, the equalities above P, the
@@ -835,7 +875,6 @@ double DualPath::dual_bound(Index c) const {
 // step that does not at least halve abandons the path (a curvature too small to refine against δ).
 bool DualPath::dual_refine(Index top_end) {
   const Index count = ws.m - top_end;
-  const auto a_last = ws.h->A.middleRows(top_end, count);
   const auto q1 = ws.Q.topLeftCorner(ws.n, ws.k);
   const Index steps = chol_reg > 0.0 ? kDualRefineSteps : 1;
   double previous = kInfinity;
@@ -843,7 +882,7 @@ bool DualPath::dual_refine(Index top_end) {
   for (Index step = 0; step < steps; ++step) {
     blocks_times(ws, blocks(blocks_top, blocks_all), ws.x, ws.dy);
     ws.dy.segment(top_end, count) -= ws.lo.segment(top_end, count);  // v = A_P x − b
-    ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
+    last_level_transpose_times(top_end, ws.dy.data() + top_end, ws.g);
     ws.g.head(ws.n) *= -1.0;
     for (Index c = 0; c < ws.k; ++c) {
       const Index row = ws.active_row[static_cast<std::size_t>(c)];
@@ -887,7 +926,7 @@ bool DualPath::dual_refine(Index top_end) {
   ws.dy.segment(top_end, count) = ws.y.segment(top_end, count) - ws.lo.segment(top_end, count);
   double dual_scale = 0.0;
   for (Index i = top_end; i < ws.m; ++i) dual_scale = std::max(dual_scale, std::abs(ws.dy[i]) * ws.row_norm[i]);
-  ws.g.head(ws.n).noalias() = a_last.transpose() * ws.dy.segment(top_end, count);
+  last_level_transpose_times(top_end, ws.dy.data() + top_end, ws.g);
   to_u(ws.g.head(ws.n), dual_u.head(ws.n));
   dual_lambda.head(ws.k).noalias() = ws.Q.topLeftCorner(ws.n, ws.k).transpose() * dual_u.head(ws.n);
   solve_t(ws, ws.k, dual_lambda.data());

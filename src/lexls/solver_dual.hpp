@@ -49,6 +49,9 @@ class DualPath {
  private:
   bool dual_factor(Index begin);
   void dual_gram(Index begin, Index lead);
+  // out[0, n) = A_Pᵀ v (v: one entry per row of the last level, from row begin), from the
+  // nonzeros dual_gram gathered (transpose_times_gathered): bitwise Eigen's product.
+  void last_level_transpose_times(Index begin, const double* v, Vector& out) const;
 
   // Between the dual path's coordinates u = Lᵀx and x: ũ = L⁻¹ v = J₀ᵀ v maps a normal or a
   // gradient v to u-space, x = L⁻ᵀ u = J₀ u a point or direction back (J₀ = L⁻ᵀ, upper).
@@ -142,6 +145,9 @@ class DualPath {
   RowMatrix gram_vals;             // (m × n)
   std::vector<Index> gram_count;   // (m)
   std::vector<Index> gram_valid;   // (m) the entries are those of the row's columns [0, gram_valid)
+  std::vector<Index> gram_nz;      // (m) the first gram_nz[r] entries are all of the row's nonzeros
+                                   // now (-1: not known, or a single-variable row)
+  bool gram_sparse = false;        // and A_Pᵀ v is computed from them (dual_gram's choice)
   Index gram_rows = 0;             // rows whose entries are kept (0: none)
   // The seeding's joins (the equalities above P, then the guessed rows: dual_join), kept from
   // one solve to the next with what they were computed from, and reused while the next solve

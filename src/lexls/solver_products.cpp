@@ -213,4 +213,34 @@ void blocks_times(const Workspace& ws, std::span<const RowBlock> blocks, const V
   }
 }
 
+void transpose_times_gathered(const Workspace& ws, Index begin, Index count, const GatheredRows& rows,
+                              const double* v, Vector& out) {
+  const Index n = ws.n;
+  const Eigen::Map<const Vector> vv(v, count);
+  if (!kGatheredProducts || rows.nz == nullptr || n < 2 || count >= 128 || !vv.allFinite()) {
+    out.head(n).noalias() = ws.h->A.middleRows(begin, count).transpose() * vv;
+    return;
+  }
+  double* o = out.data();
+  std::fill(o, o + n, 0.0);
+  for (Index r = 0; r < count; ++r) {
+    const Index i = begin + r;
+    const double vr = v[r];
+    const Index sv = ws.simple_var[static_cast<std::size_t>(i)];
+    if (sv >= 0) {
+      o[sv] += ws.simple_coef[i] * vr;
+      continue;
+    }
+    const Index nz = rows.nz[r];
+    if (nz >= 0) {
+      const Index* cols = rows.cols + r * rows.stride;
+      const double* vals = rows.vals + r * rows.stride;
+      for (Index p = 0; p < nz; ++p) o[cols[p]] += vals[p] * vr;
+    } else {  // every entry: the zeros add ±0, as in Eigen's kernel
+      const double* a = ws.h->A.row(i).data();
+      for (Index j = 0; j < n; ++j) o[j] += a[j] * vr;
+    }
+  }
+}
+
 }  // namespace crowdwalk::lexls::detail

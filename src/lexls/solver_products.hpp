@@ -63,4 +63,39 @@ Index index_row_blocks(const Workspace& ws, Index begin, Index end, std::span<Ro
 // (74 of the 112 above the last level, 62 of its 97); on a controller's, 45 of 294.
 void blocks_times(const Workspace& ws, std::span<const RowBlock> blocks, const Vector& v, Vector& out);
 
+// The nonzeros of rows [begin, begin + count) of A as a caller gathered them (the dual path's
+// dual_gram): row r's entries are cols[r * stride + p], vals[r * stride + p] for p < nz[r],
+// columns increasing, and they are all of the row's nonzeros; nz[r] < 0: not gathered (the
+// row's dense entries are read instead). A single-variable row is taken from ws.simple_var and
+// ws.simple_coef whatever nz says.
+struct GatheredRows {
+  const Index* cols = nullptr;
+  const double* vals = nullptr;
+  Index stride = 0;
+  const Index* nz = nullptr;
+};
+
+// True where transpose_times_gathered can give Eigen's bits: its kernel's multiply-adds are a
+// product then a sum, separately rounded (no fused multiply-add, in Eigen's packets or by the
+// compiler), as in the default x86-64 build.
+#if defined(EIGEN_HAS_SINGLE_INSTRUCTION_MADD) || defined(__FP_FAST_FMA)
+inline constexpr bool kGatheredProducts = false;
+#else
+inline constexpr bool kGatheredProducts = true;
+#endif
+
+// out[0, n) = A[begin, begin + count)ᵀ v (v: count entries), bitwise Eigen's
+// `out.head(n).noalias() = A.middleRows(begin, count).transpose() * Map(v, count)`, from the rows'
+// gathered nonzeros: a scatter, row by row, of each nonzero's product into its column's entry.
+// Eigen's column-major kernel computes entry j as one accumulator from +0 over the columns of Aᵀ
+// (the rows of A) in order, each term a product then a sum (then 1 × it added to the zeroed
+// output), in packets or one by one alike; the scatter adds the same products in the same order,
+// skipping only the products with a zero entry of A, which add ±0 to a sum that is never −0
+// (v finite), so they leave it as it is. Eigen's own product where that order is not the one
+// above or cannot be reproduced: !kGatheredProducts, n < 2 (a dot product), 128 rows or more
+// (Eigen then sums blocks of 16 rows separately), a non-finite v (0 × ∞ is NaN), rows.nz null
+// (nothing gathered).
+void transpose_times_gathered(const Workspace& ws, Index begin, Index count, const GatheredRows& rows,
+                              const double* v, Vector& out);
+
 }  // namespace crowdwalk::lexls::detail

@@ -49,6 +49,25 @@ struct Fixture {
   }
 };
 
+// About 40 % of the rows made single-variable (their other entries ±0), flagged as prepare_rows
+// would; returns how many.
+Index make_single_variable_rows(Random& rng, Fixture& f) {
+  const Index n = f.ws.n;
+  Index single = 0;
+  for (Index i = 0; i < f.ws.m; ++i) {
+    f.ws.simple_var[static_cast<std::size_t>(i)] = -1;
+    if (rng.uniform() < 0.4) {
+      const auto j = std::min<Index>(n - 1, static_cast<Index>(rng.uniform() * static_cast<double>(n)));
+      for (Index q = 0; q < n; ++q) f.h.A(i, q) = rng.uniform() < 0.1 ? -0.0 : 0.0;
+      f.h.A(i, j) = spread(rng);
+      f.ws.simple_var[static_cast<std::size_t>(i)] = j;
+      f.ws.simple_coef[i] = f.h.A(i, j);
+      ++single;
+    }
+  }
+  return single;
+}
+
 constexpr Index kSizes[] = {1, 2, 3, 4, 5, 7, 8, 9, 13, 16, 17, 40, 41, 58, 131};  // 131: 65 packets, past one 64-bit word of index_packets' set
 
 TEST(LexlsSolverProducts, RowsTimesIsEigensProductBitForBit) {
@@ -165,17 +184,7 @@ TEST(LexlsSolverProducts, BlocksTimesIsEigensProductBitForBit) {
   for (const Index n : kSizes) {
     for (const Index m : kSizes) {
       Fixture f(rng, n, m);
-      for (Index i = 0; i < m; ++i) {
-        f.ws.simple_var[static_cast<std::size_t>(i)] = -1;
-        if (rng.uniform() < 0.4) {  // a single-variable row (its other entries ±0)
-          const auto j = std::min<Index>(n - 1, static_cast<Index>(rng.uniform() * static_cast<double>(n)));
-          for (Index q = 0; q < n; ++q) f.h.A(i, q) = rng.uniform() < 0.1 ? -0.0 : 0.0;
-          f.h.A(i, j) = spread(rng);
-          f.ws.simple_var[static_cast<std::size_t>(i)] = j;
-          f.ws.simple_coef[i] = f.h.A(i, j);
-          ++single;
-        }
-      }
+      single += make_single_variable_rows(rng, f);
       Vector v(f.ws.cap_n);
       for (Index j = 0; j < n; ++j) v[j] = spread(rng);
       Vector expected(m);
@@ -197,6 +206,90 @@ TEST(LexlsSolverProducts, BlocksTimesIsEigensProductBitForBit) {
     }
   }
   EXPECT_GT(single, 1000);
+}
+
+// Each row's nonzeros (columns increasing) as dual_gram gathers them, in rows of n entries; a
+// fraction `dense` of the rows not gathered (nz = -1).
+struct Gathered {
+  std::vector<Index> cols;
+  std::vector<double> vals;
+  std::vector<Index> nz;
+  Gathered(Random& rng, const Hierarchy& h, double dense) {
+    const Index m = h.num_rows(), n = h.num_variables();
+    cols.resize(static_cast<std::size_t>(m * n));
+    vals.resize(static_cast<std::size_t>(m * n));
+    nz.resize(static_cast<std::size_t>(m));
+    for (Index i = 0; i < m; ++i) {
+      Index& count = nz[static_cast<std::size_t>(i)];
+      count = rng.uniform() < dense ? -1 : 0;
+      for (Index j = 0; j < n && count >= 0; ++j) {
+        if (h.A(i, j) == 0.0) continue;
+        cols[static_cast<std::size_t>(i * n + count)] = j;
+        vals[static_cast<std::size_t>(i * n + count)] = h.A(i, j);
+        ++count;
+      }
+    }
+  }
+};
+
+// The dual path's A_Pᵀ v from the rows' gathered nonzeros (the scatter), against Eigen's dense
+// product of the same rows: every bit, with single-variable rows, −0 entries, rows left to their
+// dense entries (nz < 0), and any first row and row count (from 128 rows on it is Eigen's own).
+TEST(LexlsSolverProducts, TransposeTimesGatheredIsEigensProductBitForBit) {
+  Random rng(20261223);
+  Index order_sensitive = 0;  // entries where the rows summed last to first differ: the test can fail
+  Index scattered = 0;
+  for (const Index n : kSizes) {
+    for (const Index m : kSizes) {
+      Fixture f(rng, n, m);
+      make_single_variable_rows(rng, f);
+      const Gathered g(rng, f.h, 0.2);
+      const auto& [cols, vals, nz] = g;
+      Vector v(m);
+      for (Index i = 0; i < m; ++i) v[i] = spread(rng);
+      for (Index begin = 0; begin < m; begin += 1 + begin / 4) {
+        for (Index count = 1; begin + count <= m; count += 1 + count / 8) {
+          const auto at = static_cast<std::size_t>(begin);
+          const detail::GatheredRows rows{cols.data() + at * static_cast<std::size_t>(n),
+                                          vals.data() + at * static_cast<std::size_t>(n), n, nz.data() + at};
+          const Vector expected = f.h.A.middleRows(begin, count).transpose() * v.segment(begin, count);
+          Vector got = Vector::Constant(f.ws.cap_n, std::nan(""));
+          detail::transpose_times_gathered(f.ws, begin, count, rows, v.data() + begin, got);
+          for (Index j = 0; j < n; ++j) {
+            ASSERT_TRUE(same_bits(expected[j], got[j]))
+                << "n " << n << ", m " << m << ", rows [" << begin << ", " << begin + count << "), entry " << j
+                << ": " << expected[j] << " vs " << got[j];
+            double reversed = 0.0;
+            for (Index r = count - 1; r >= 0; --r) reversed += f.h.A(begin + r, j) * v[begin + r];
+            order_sensitive += same_bits(reversed, expected[j]) ? 0 : 1;
+          }
+          scattered += count < 128 && n >= 2 ? 1 : 0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(order_sensitive, 1000);
+  EXPECT_GT(scattered, 1000);
+}
+
+TEST(LexlsSolverProducts, TransposeTimesGatheredWithANonFiniteVectorIsEigens) {
+  Random rng(8);
+  Fixture f(rng, 9, 6);
+  for (Index i = 0; i < 6; ++i) f.ws.simple_var[static_cast<std::size_t>(i)] = -1;
+  for (Index j = 0; j < 9; ++j) f.h.A(2, j) = j == 4 ? 1.5 : 0.0;  // a single-variable row
+  f.ws.simple_var[2] = 4;
+  f.ws.simple_coef[2] = 1.5;
+  Gathered g(rng, f.h, 0.0);
+  Vector v = Vector::Zero(6);
+  v[2] = std::numeric_limits<double>::infinity();  // 0 × ∞: NaN in every entry of Eigen's product
+  const Vector expected = f.h.A.transpose() * v;
+  Vector got(f.ws.cap_n);
+  detail::transpose_times_gathered(f.ws, 0, 6, detail::GatheredRows{g.cols.data(), g.vals.data(), 9, g.nz.data()},
+                                   v.data(), got);
+  for (Index j = 0; j < 9; ++j) {
+    EXPECT_EQ(std::isnan(expected[j]), j != 4) << "entry " << j;  // 1.5 × ∞ there
+    EXPECT_TRUE(same_bits(expected[j], got[j]) || (std::isnan(expected[j]) && std::isnan(got[j]))) << "entry " << j;
+  }
 }
 
 }  // namespace
