@@ -174,8 +174,9 @@ bool DualPath::dual_eligible() const {
   return true;
 }
 
-// G = A_Pᵀ A_P = L Lᵀ (chol_l), J₀ = L⁻ᵀ (chol_j), dual_c = A_Pᵀ b_P, ũ_c = L⁻¹ c and
-// x = G⁻¹ c (the unconstrained minimum); the active basis starts empty (k = 0). False when G
+// G = A_Pᵀ A_P = L Lᵀ (chol_l), J₀ = L⁻ᵀ (chol_j), dual_c = A_Pᵀ b_P and ũ_c = L⁻¹ c (the
+// unconstrained minimum x = G⁻¹ c = J₀ ũ_c is left to dual_solve, which needs it only when no
+// active set is formed first); the active basis starts empty (k = 0). False when G
 // is not clearly positive definite (L's diagonal ratio at most kNormalConditioning, as for
 // cholesky_r: the squared condition number then costs at most ~1e-8 relative, which
 // dual_refine removes).
@@ -311,10 +312,11 @@ bool DualPath::dual_factor(Index begin) {
   // L and J₀ are those of the previous solve, bit for bit, when every column was kept.
   factor_unchanged = kept_n == ws.n && ws.info.dual_factor_kept == ws.n;
   // The unconstrained minimum, in u = Lᵀx: c = A_Pᵀ b_P (from the rows' nonzeros dual_gram
-  // gathered), ũ_c = L⁻¹ c = J₀ᵀ c, x = J₀ ũ_c.
+  // gathered), ũ_c = L⁻¹ c = J₀ᵀ c; x = J₀ ũ_c only where no active set is formed before the
+  // iterations (dual_solve: a first dual_point would overwrite it unread).
   last_level_transpose_times(begin, ws.lo.data() + begin, dual_c);
   to_u(dual_c.head(ws.n), dual_uc.head(ws.n));
-  to_x(dual_uc.head(ws.n), ws.x.head(ws.n));
+  point_computed = false;
   ws.q_identity = false;  // Q holds the active basis Q̂₁ from here on
   ws.k = 0;
   return true;
@@ -475,6 +477,7 @@ DualPath::Outcome DualPath::dual_solve(std::span<const RowState> guess, Index pa
   } else if (point_pending) {
     dual_point();
   }
+  if (!point_computed) to_x(dual_uc.head(ws.n), ws.x.head(ws.n));  // the unconstrained minimum
   listed_count = 0;
   paused.p = -1;
   return dual_iterate(pause_after);
@@ -792,6 +795,7 @@ void DualPath::dual_point_x() {
   dual_u.head(ws.n) = dual_uc.head(ws.n);
   dual_u.head(ws.n).noalias() += ws.Q.topLeftCorner(ws.n, ws.k) * ws.mu.head(ws.k);
   to_x(dual_u.head(ws.n), ws.x.head(ws.n));
+  point_computed = true;
 }
 
 // Row p joins the active set as the constraint n·x ≥ b (n = sign·a_p, b = sign × the

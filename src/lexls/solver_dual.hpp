@@ -103,6 +103,7 @@ class DualPath {
   };
   Paused paused;
   Index listed_count = 0;          // rows of dual_listed valid (dual_iterate's partial pricing)
+  bool point_computed = false;     // x is a dual_point's, this solve (dual_solve)
 
   Workspace& ws;
   Vector dual_c, dual_lambda, dual_r;  // (n) each: c = A_Pᵀ b_P, multipliers (one per column
