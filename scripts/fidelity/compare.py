@@ -639,6 +639,28 @@ def where_equal(rows, condition):
     return [r for r in rows if equal(r[column])]
 
 
+def options(command, args, names):
+    """The (--NAME, VALUE) pairs of `args`, in order, each NAME one of `names`; anything else is
+    bad input."""
+    pairs = []
+    while args:
+        if args[0] not in names:
+            bad_input(f"compare.py {command}: unknown argument {args[0]}")
+        if len(args) < 2:
+            bad_input(f"compare.py {command}: expected a value after {args[0]}")
+        pairs.append((args[0], args[1]))
+        args = args[2:]
+    return pairs
+
+
+def number_in(command, name, text, low, high, what):
+    """The number `text` of option `name`, in [low, high); else bad input."""
+    value = float(text) if is_number(text) else math.nan
+    if not (low <= value < high):
+        bad_input(f"compare.py {command}: {name}: expected {what} in [{low:g}, {high:g}), got '{text}'")
+    return value
+
+
 def main(argv):
     crowds, conditions = None, []
     if len(argv) > 2 and argv[1] == "--crowds":
@@ -660,25 +682,16 @@ def main(argv):
         if len(argv) < 4:
             bad_input(__doc__.strip())
         a, b = runs_path(argv[2]), "+".join(runs_path(p) for p in argv[3].split("+"))
-        rounding, absolute, extra, columns, args = 0.0, 0.0, [], None, argv[4:]
-        while args:
-            if len(args) < 2:
-                bad_input(f"compare.py same: expected a value after {args[0]}")
-            if args[0] == "--rounding":
-                rounding = float(args[1]) if is_number(args[1]) else -1.0
-                if not (0.0 <= rounding < 1.0):
-                    bad_input(f"compare.py same: --rounding: expected a relative difference in [0, 1), got '{args[1]}'")
-            elif args[0] == "--absolute":
-                absolute = float(args[1]) if is_number(args[1]) else -1.0
-                if not (0.0 <= absolute < math.inf):
-                    bad_input(f"compare.py same: --absolute: expected a difference >= 0, got '{args[1]}'")
-            elif args[0] == "--ignore":
-                extra = [c for c in args[1].split(",") if c]
-            elif args[0] == "--columns":
-                columns = args[1]
+        rounding, absolute, extra, columns = 0.0, 0.0, [], None
+        for name, value in options("same", argv[4:], ("--rounding", "--absolute", "--ignore", "--columns")):
+            if name == "--rounding":
+                rounding = number_in("same", name, value, 0.0, 1.0, "a relative difference")
+            elif name == "--absolute":
+                absolute = number_in("same", name, value, 0.0, math.inf, "a difference")
+            elif name == "--ignore":
+                extra = [c for c in value.split(",") if c]
             else:
-                bad_input(f"compare.py same: unknown argument {args[0]}")
-            args = args[2:]
+                columns = value
         rows_a, rows_b = load(a), read_joined(b)
         known = set(rows_a[0]) if rows_a else set()
         unknown = [c for c in extra if c not in known]
@@ -713,20 +726,16 @@ def main(argv):
         claims(rows)
         return
     strategy, by, columns = "emergency-stop", None, None
-    args = argv[3:]
-    while args:
-        if args[0] == "--strategy":
-            strategy = args[1]
-        elif args[0] == "--where":
-            column, value = args[1].split("=", 1)
-            rows = [r for r in rows if r[column] == value]
-        elif args[0] == "--by":
-            by = [c for c in args[1].split(",") if c]
-        elif args[0] == "--columns":
-            columns = args[1]
+    for name, value in options("tables", argv[3:], ("--strategy", "--where", "--by", "--columns")):
+        if name == "--strategy":
+            strategy = value
+        elif name == "--where":
+            column, _, wanted = value.partition("=")
+            rows = [r for r in rows if r[column] == wanted]
+        elif name == "--by":
+            by = [c for c in value.split(",") if c]
         else:
-            bad_input(f"unknown argument {args[0]}")
-        args = args[2:]
+            columns = value
     tables(rows, strategy, by, settings_of(argv[2], columns) if by is None else [])
 
 
