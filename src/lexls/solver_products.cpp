@@ -40,20 +40,23 @@ double packet_dot(const double* u, const double* v, Index n) {
 }
 
 // packet_dot of four rows u[0..3] with the same v over the same packets (each packet of v loaded
-// once, as Eigen's kernel does for its blocks of rows): out[0..3].
-void packet_dot4(const std::array<const double*, 4>& u, const double* v, const std::int32_t* first,
-                 const std::int32_t* last, Index n, double* out) {
+// once, as Eigen's kernel does for its blocks of rows): the accumulators, one packet's step ...
+struct Packets4 {
   Packet c0 = Eigen::internal::pset1<Packet>(0.0), c1 = c0, c2 = c0, c3 = c0;
-  for (const std::int32_t* p = first; p != last; ++p) {
-    const Index j = static_cast<Index>(*p) * kPacket;
-    const Packet b = Eigen::internal::ploadu<Packet>(v + j);
-    c0 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[0] + j), b, c0);
-    c1 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[1] + j), b, c1);
-    c2 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[2] + j), b, c2);
-    c3 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[3] + j), b, c3);
-  }
-  double cc0 = Eigen::internal::predux(c0), cc1 = Eigen::internal::predux(c1);
-  double cc2 = Eigen::internal::predux(c2), cc3 = Eigen::internal::predux(c3);
+};
+inline void madd4(Packets4& c, const std::array<const double*, 4>& u, const double* v, Index j) {
+  const Packet b = Eigen::internal::ploadu<Packet>(v + j);
+  c.c0 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[0] + j), b, c.c0);
+  c.c1 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[1] + j), b, c.c1);
+  c.c2 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[2] + j), b, c.c2);
+  c.c3 = Eigen::internal::pmadd(Eigen::internal::ploadu<Packet>(u[3] + j), b, c.c3);
+}
+
+// ... and its end: each accumulator's lanes summed, then the columns past the last full packet
+// one by one, added to a zero: out[0..3].
+inline void finish4(const Packets4& c, const std::array<const double*, 4>& u, const double* v, Index n, double* out) {
+  double cc0 = Eigen::internal::predux(c.c0), cc1 = Eigen::internal::predux(c.c1);
+  double cc2 = Eigen::internal::predux(c.c2), cc3 = Eigen::internal::predux(c.c3);
   for (Index j = n / kPacket * kPacket; j < n; ++j) {
     const double b = v[j];
     cc0 += u[0][j] * b;
@@ -65,6 +68,27 @@ void packet_dot4(const std::array<const double*, 4>& u, const double* v, const s
   out[1] = 0.0 + cc1;
   out[2] = 0.0 + cc2;
   out[3] = 0.0 + cc3;
+}
+
+// packet_dot of four rows over the packets listed in [first, last).
+void packet_dot4(const std::array<const double*, 4>& u, const double* v, const std::int32_t* first,
+                 const std::int32_t* last, Index n, double* out) {
+  Packets4 c;
+  for (const std::int32_t* p = first; p != last; ++p) madd4(c, u, v, static_cast<Index>(*p) * kPacket);
+  finish4(c, u, v, n, out);
+}
+
+// packet_dot of four rows over runs of packets, [first, last) holding each run's first packet and
+// the packet past its end: the same packets in the same order as their list, without an index
+// load a packet (the MPC's blocks are one to three runs).
+void run_dot4(const std::array<const double*, 4>& u, const double* v, const std::int32_t* first,
+              const std::int32_t* last, Index n, double* out) {
+  Packets4 c;
+  for (const std::int32_t* r = first; r != last; r += 2) {
+    const Index stop = static_cast<Index>(r[1]) * kPacket;
+    for (Index j = static_cast<Index>(r[0]) * kPacket; j < stop; j += kPacket) madd4(c, u, v, j);
+  }
+  finish4(c, u, v, n, out);
 }
 
 // Eigen's own product for a single row (its kernel with one row: the loop that finishes the last
@@ -107,12 +131,27 @@ void index_packets(Workspace& ws) {
         for (; mask != 0; mask &= mask - 1) index[next++] = static_cast<std::int32_t>(first + std::countr_zero(mask));
       }
     }
+    // The block's packets as runs of consecutive ones: (first, past the last) each.
     ws.block_begin[static_cast<std::size_t>(top / kBlockRows)] = next_block;
+    std::int32_t run_first = 0, run_end = 0;
     for (Index w = 0; w < words; ++w) {
       for (std::uint64_t bits = seen[w]; bits != 0; bits &= bits - 1) {
-        ws.block_index[static_cast<std::size_t>(next_block++)] =
-            static_cast<std::int32_t>(w * 64 + std::countr_zero(bits));
+        const auto p = static_cast<std::int32_t>(w * 64 + std::countr_zero(bits));
+        if (p == run_end && run_end > run_first) {
+          ++run_end;
+          continue;
+        }
+        if (run_end > run_first) {
+          ws.block_index[static_cast<std::size_t>(next_block++)] = run_first;
+          ws.block_index[static_cast<std::size_t>(next_block++)] = run_end;
+        }
+        run_first = p;
+        run_end = p + 1;
       }
+    }
+    if (run_end > run_first) {
+      ws.block_index[static_cast<std::size_t>(next_block++)] = run_first;
+      ws.block_index[static_cast<std::size_t>(next_block++)] = run_end;
     }
   }
   ws.packet_begin[static_cast<std::size_t>(ws.m)] = next;
@@ -128,8 +167,9 @@ void rows_times(Workspace& ws, Index count, const Vector& v, Vector& out) {
     return;
   }
   if (!ws.packets_ready) index_packets(ws);
-  const std::int32_t* index = ws.block_index.data();
+  const std::int32_t* runs = ws.block_index.data();
   const auto& begin = ws.block_begin;
+  const std::int32_t* packets = ws.packet_index.data();
   const Index paired = count - count % 2;  // the rows Eigen takes in blocks of 8, 4 and 2
   // Each row over its block's packets (a row's result does not depend on which of its zero
   // packets are skipped).
@@ -138,11 +178,11 @@ void rows_times(Workspace& ws, Index count, const Vector& v, Vector& out) {
     const auto b = static_cast<std::size_t>(i / kBlockRows);
     const std::array<const double*, 4> rows{ws.h->A.row(i).data(), ws.h->A.row(i + 1).data(),
                                             ws.h->A.row(i + 2).data(), ws.h->A.row(i + 3).data()};
-    packet_dot4(rows, v.data(), index + begin[b], index + begin[b + 1], n, &out[i]);
+    run_dot4(rows, v.data(), runs + begin[b], runs + begin[b + 1], n, &out[i]);
   }
   for (; i < paired; ++i) {
-    const auto b = static_cast<std::size_t>(i / kBlockRows);
-    out[i] = packet_dot(ws.h->A.row(i).data(), v.data(), index + begin[b], index + begin[b + 1], n);
+    const auto r = static_cast<std::size_t>(i);
+    out[i] = packet_dot(ws.h->A.row(i).data(), v.data(), packets + ws.packet_begin[r], packets + ws.packet_begin[r + 1], n);
   }
   if (paired < count) out[paired] = eigen_row(ws.h->A.row(paired).data(), v.data(), n);
 }

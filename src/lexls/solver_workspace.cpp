@@ -38,7 +38,7 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   next.q_chain.resize(static_cast<std::size_t>(nn));
   next.packet_index.resize(static_cast<std::size_t>(mm * (nn / kPacketDoubles)));
   next.packet_begin.resize(static_cast<std::size_t>(mm + 1));
-  next.block_index.resize(static_cast<std::size_t>((mm / kBlockRows + 1) * (nn / kPacketDoubles)));
+  next.block_index.resize(static_cast<std::size_t>((mm / kBlockRows + 1) * (nn / kPacketDoubles + 1)));
   next.block_begin.resize(static_cast<std::size_t>(mm / kBlockRows + 2));
   next.packet_seen.resize(static_cast<std::size_t>((nn / kPacketDoubles + 63) / 64));
   next.d.resize(nn);

@@ -169,11 +169,12 @@ struct Workspace {
 
   // ---- A's nonzero packets (solver_products): the SIMD packets of Eigen's products (P consecutive
   // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],
-  // packet_begin[i + 1]), those of any row of rows [4b, 4b + 4) block_index[block_begin[b],
-  // block_begin[b + 1]); found at the first product that asks after start() (index_packets)
+  // packet_begin[i + 1]), those of any row of rows [4b, 4b + 4) as runs of consecutive packets,
+  // (first, past the last) each, in block_index[block_begin[b], block_begin[b + 1]); found at the
+  // first product that asks after start() (index_packets)
   std::vector<std::int32_t> packet_index;  // (m ⌊n/P⌋) at most; P = kPacketDoubles
   std::vector<std::int32_t> packet_begin;  // (m + 1)
-  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ ⌊n/P⌋) at most
+  std::vector<std::int32_t> block_index;   // (⌈m/4⌉ (⌊n/P⌋ + 1)) at most: ⌈⌊n/P⌋/2⌉ runs a block
   std::vector<std::int32_t> block_begin;   // (⌈m/4⌉ + 1)
   std::vector<std::uint64_t> packet_seen;  // (⌈⌊n/P⌋/64⌉) scratch of index_packets: a block's packets, a bit each
   bool packets_ready = false;

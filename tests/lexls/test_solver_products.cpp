@@ -98,6 +98,36 @@ TEST(LexlsSolverProducts, RowsTimesIsEigensProductBitForBit) {
   EXPECT_GT(order_sensitive, 1000);
 }
 
+// A block's packets go as runs of consecutive packets (index_packets): runs that cross the 64
+// packets of a word of its bit set, that end at the last full packet, that are one packet long,
+// and rows of one block with different runs (the controller's prefixes of the x and of the y
+// columns), against Eigen's product.
+TEST(LexlsSolverProducts, RowsTimesOverRunsOfPacketsIsEigensProductBitForBit) {
+  Random rng(20261223);
+  const Index n = 135;  // 67 full packets (two words), and one column past them
+  const std::vector<std::pair<Index, Index>> spans{{120, 135}, {0, 2}, {2, 130}, {126, 134}, {60, 70},
+                                                   {4, 6},     {8, 10}, {0, 135}, {64, 66}, {127, 129}};
+  const auto m = static_cast<Index>(spans.size());
+  Fixture f(rng, n, m);
+  for (Index i = 0; i < m; ++i) {
+    for (Index j = 0; j < n; ++j) f.h.A(i, j) = 0.0;
+    for (Index j = spans[static_cast<std::size_t>(i)].first; j < spans[static_cast<std::size_t>(i)].second; ++j) {
+      f.h.A(i, j) = spread(rng);
+    }
+  }
+  Vector v(f.ws.cap_n);
+  for (Index j = 0; j < n; ++j) v[j] = spread(rng);
+  Vector expected(m), got(f.ws.cap_m);
+  for (Index count = 0; count <= m; ++count) {
+    expected.head(count).noalias() = f.h.A.topRows(count) * v.head(n);
+    got.setConstant(std::nan(""));
+    detail::rows_times(f.ws, count, v, got);
+    for (Index i = 0; i < count; ++i) {
+      ASSERT_TRUE(same_bits(expected[i], got[i])) << "count " << count << ", row " << i;
+    }
+  }
+}
+
 TEST(LexlsSolverProducts, RowsTimesWithANonFiniteVectorIsEigens) {
   Random rng(7);
   Fixture f(rng, 9, 6);
