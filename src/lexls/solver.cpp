@@ -276,8 +276,11 @@ const Result& Solver::solve_impl(const Hierarchy& hierarchy, const Eigen::Ref<co
   ws.m = m;
   ws.levels = levels;
   prepare_rows(ws, hierarchy);
-  ws.start(x0);  // the bounds, which dual_eligible reads
+  ws.start(x0, /*identity_q=*/false);  // the bounds, which dual_eligible reads
   const bool dual_applies = settings_.dual_path && impl_->dual.dual_eligible();
+  // Q = I only for a level-by-level attempt first: the dual path writes every column of Q it
+  // reads (Q̂₁), and each attempt after it starts again (ws.start).
+  if (!dual_applies || expect_conflict) ws.reset_q();
   impl_->probe = Impl::Probe::kNone;
   impl_->gave_up = false;
   impl_->stop_at_conflict = stop_at_conflict;

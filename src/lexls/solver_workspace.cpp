@@ -56,14 +56,14 @@ void Workspace::reserve(Index cn, Index cm, Index cl) {
   *this = std::move(next);
 }
 
-void Workspace::start(const Eigen::Ref<const Vector>* x0) {
+void Workspace::start(const Eigen::Ref<const Vector>* x0, bool identity_q) {
   lo.head(m) = h->lower;
   up.head(m) = h->upper;
   k = 0;
   updates_since_refactor = 0;
   r_valid = false;
   packets_ready = false;  // h may be another hierarchy
-  reset_q();
+  if (identity_q) reset_q();
   std::fill(status.begin(), status.begin() + m, Row::kPending);
   if (x0 != nullptr) {
     x.head(n) = *x0;

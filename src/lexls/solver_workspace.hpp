@@ -188,8 +188,9 @@ struct Workspace {
   // The capacity reserve() gives for a requested size: a multiple of 8 (see reserve).
   [[nodiscard]] static Index capacity(Index size) { return (std::max<Index>(size, 1) + 7) / 8 * 8; }
   // The state every attempt at a solve starts from: x = x0 (or 0), the hierarchy's own bounds,
-  // no active row, Q = I, every row pending.
-  void start(const Eigen::Ref<const Vector>* x0);
+  // no active row, Q = I, every row pending. With identity_q false, Q is left as it is (for the
+  // dual path, which writes the columns of Q it reads: the caller sets Q = I before any other use).
+  void start(const Eigen::Ref<const Vector>* x0, bool identity_q = true);
   // Q = I (n × n), q_identity set: zeros, then the diagonal (Eigen's setIdentity tests every
   // entry's position: measured in doc/benchmarks.md §1.7).
   void reset_q() {
