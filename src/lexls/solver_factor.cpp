@@ -257,6 +257,20 @@ Index llt_unblocked_watched(MatrixType& mat, PivotWatch& watch) {
   return -1;
 }
 
+// The size of the diagonal blocks of Eigen 3.4's llt_inplace<double, Lower>::blocked for a
+// size × size matrix (size ≥ kLltBlockedFrom; below it the factorization is unblocked).
+constexpr Index kLltBlockedFrom = 32;
+Index llt_block_size(Index size) { return std::min<Index>(std::max<Index>((size / 8 / 16) * 16, 8), 128); }
+
+// The normal equations' Gram matrix G = MᵀM + ε²I of M(0:rows, 0:cols), lower triangle, into
+// gram (cols × cols, R's top-left corner): Eigen's symmetric rank update.
+void gram_lower(Workspace& ws, Index rows, Index cols) {
+  auto gram = ws.R.topLeftCorner(cols, cols);
+  gram.triangularView<Eigen::Lower>().setZero();
+  gram.diagonal().setConstant(ws.eps * ws.eps);
+  gram.selfadjointView<Eigen::Lower>().rankUpdate(ws.M.topLeftCorner(rows, cols).transpose());
+}
+
 }  // namespace
 
 // Eigen 3.4's llt_inplace<double, Lower>::blocked (what Eigen::LLT<Ref<Matrix>, Lower> runs,
@@ -266,10 +280,10 @@ Index llt_unblocked_watched(MatrixType& mat, PivotWatch& watch) {
 bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning) {
   PivotWatch watch{conditioning};
   const Index size = gram.rows();
-  if (size < 32) {
+  if (size < kLltBlockedFrom) {
     if (llt_unblocked_watched(gram, watch) >= 0) return false;
   } else {
-    const Index block_size = std::min<Index>(std::max<Index>((size / 8 / 16) * 16, 8), 128);
+    const Index block_size = llt_block_size(size);
     for (Index k = 0; k < size; k += block_size) {
       const Index bs = std::min(block_size, size - k);
       const Index rs = size - k - bs;
@@ -285,6 +299,28 @@ bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning) {
   return diag.minCoeff() > conditioning * diag.maxCoeff();
 }
 
+// llt_lower_conditioned's verdict on its first diagonal block, decided from the Gram matrix of
+// M's first b columns alone: for cols ≥ kLltBlockedFrom the blocked factorization's first step
+// is the unblocked one on G(0:b, 0:b) alone (b = llt_block_size(cols): 8 below 128 columns),
+// and Eigen's rank update computes that block of G bit for bit the same from M's first b
+// columns as from all cols of them (the same kernels over the same depth for it:
+// LexlsSolverFactor checks it over the sizes and depths a level has). So the b × b Gram matrix,
+// factored by the same code on the same storage (R's top-left corner), rejects exactly when the
+// whole attempt would reject within its first b pivots, for b² entries of G instead of cols²
+// (each a dot product over the rows). True when rejected there (R's corner is then scratch);
+// false when the whole attempt must decide. Below kLltBlockedFrom columns (unblocked) it is not
+// tried: on the deferrable stop's scan cycle the same test on the first 8 of 26–31 columns
+// rejected too seldom to pay for itself (29.89 → 29.94 M instructions).
+bool gram_first_block_rejects(Workspace& ws, Index rows, Index cols) {
+  if (cols < kLltBlockedFrom) return false;
+  const Index b = llt_block_size(cols);
+  gram_lower(ws, rows, b);
+  Eigen::Ref<Matrix> head = ws.R.topLeftCorner(b, b);
+  Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a11(head, 0, 0, b, b);
+  PivotWatch watch{kNormalConditioning};
+  return llt_unblocked_watched(a11, watch) >= 0;
+}
+
 // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
 // RᵀR = (A_W Z)ᵀ(A_W Z) + ε² I by a Cholesky factorization, Rᵀ d = (A_W Z)ᵀ (b_W − y_W).
 // About rows·r² + r³/3 flops against Householder's 2 (rows + r) r², and a symmetric rank
@@ -293,12 +329,12 @@ bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning) {
 // most ~1e-8 relative); otherwise false, and the caller folds M's rows by Givens rotations
 // or triangularizes it by Householder reflections. A factor from here is marked r_normal:
 // the level's optimum is then refined once from the true residual before it is accepted
-// (iterative refinement, see iterate).
+// (iterative refinement, see iterate). A rejection within the first diagonal block is found
+// from that block's Gram matrix alone (gram_first_block_rejects), with the same verdict.
 bool cholesky_r(Workspace& ws, Index rows, Index cols) {
+  if (gram_first_block_rejects(ws, rows, cols)) return false;
+  gram_lower(ws, rows, cols);
   auto gram = ws.R.topLeftCorner(cols, cols);
-  gram.triangularView<Eigen::Lower>().setZero();
-  gram.diagonal().setConstant(ws.eps * ws.eps);
-  gram.selfadjointView<Eigen::Lower>().rankUpdate(ws.M.topLeftCorner(rows, cols).transpose());
   if (!llt_lower_conditioned(gram, kNormalConditioning)) return false;
   // R = Lᵀ: the strict upper triangle from the lower, then the lower cleared (R's invariant).
   gram.triangularView<Eigen::StrictlyUpper>() = gram.transpose();

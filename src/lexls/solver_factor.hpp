@@ -16,6 +16,7 @@ void fold_rows_into_r(Workspace& ws, Index rows, Index cols);
 void fold_row(Workspace& ws, Index offset, Index size, double rhs);
 bool cholesky_r(Workspace& ws, Index rows, Index cols);
 [[nodiscard]] bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning);
+[[nodiscard]] bool gram_first_block_rejects(Workspace& ws, Index rows, Index cols);
 void householder_r(Workspace& ws, Index rows, Index cols);
 void reflect_column(Workspace& ws, Index c, Index rows, Index cols, double norm);
 [[nodiscard]] bool factor_well_conditioned(const Workspace& ws);

@@ -2,7 +2,9 @@
 // equations) must give Eigen::LLT's factor bit for bit where it accepts, and the verdict of
 // Eigen::LLT followed by the conditioning test (L's diagonal ratio above kNormalConditioning)
 // everywhere, though it stops at the first pivot that decides a rejection (doc/solver.md,
-// "Factorization updates").
+// "Factorization updates"). gram_first_block_rejects (cholesky_r's rejection from the first
+// diagonal block's Gram matrix alone) must see that block bit for bit as the whole rank update
+// computes it, and so reject only where the whole attempt rejects.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -10,6 +12,7 @@
 #include <cstring>
 
 #include "crowdwalk/core/random.hpp"
+#include "crowdwalk/lexls/settings.hpp"
 #include "solver_factor.hpp"
 
 namespace crowdwalk::lexls {
@@ -69,6 +72,88 @@ TEST(LexlsSolverFactor, NormalEquationsFactorIsEigensLltWithItsVerdict) {
   // Both verdicts are exercised, on both of Eigen's paths (unblocked below 32, blocked above).
   EXPECT_GT(accepted, 200);
   EXPECT_GT(rejected, 200);
+}
+
+// M(0:rows, 0:cols) of spread magnitudes with zero runs (a level's [A_W Z] before the rank
+// update), some columns nearly combinations of the ones before them (so that some first blocks
+// reject and some do not).
+void fill_level_rows(Random& rng, Matrix& m, Index rows, Index cols) {
+  for (Index j = 0; j < cols; ++j) {
+    const double density = rng.uniform(0.3, 1.0);
+    for (Index i = 0; i < rows; ++i) {
+      m(i, j) = rng.uniform() < density ? rng.normal() * std::ldexp(1.0, static_cast<int>(rng.uniform(-6.0, 6.0))) : 0.0;
+    }
+  }
+  const Index weak = std::min<Index>(cols - 1, static_cast<Index>(rng.uniform(1.0, 12.0)));
+  const double closeness = std::ldexp(1.0, -static_cast<int>(rng.uniform(0.0, 40.0)));
+  m.col(weak).head(rows) *= closeness;
+  for (Index j = 0; j < weak; ++j) m.col(weak).head(rows) += rng.normal() * m.col(j).head(rows);
+}
+
+TEST(LexlsSolverFactor, FirstBlockGramIsTheWholeRankUpdatesBitForBit) {
+  constexpr double kEps = 1e-8;
+  Random rng(20261222);
+  Index checked = 0;
+  // The sizes a level has (r up to n = 88 in the shipped problems, above: 160 has 16-column
+  // blocks) and depths across Eigen's blockings (below 48, to the 400-odd of its depth blocking
+  // and beyond).
+  for (Index cols = 32; cols <= 160; cols += (cols < 96 ? 1 : 16)) {
+    for (const Index rows : {Index{1}, Index{7}, cols / 2, cols - 1, cols, cols + 5, 2 * cols, Index{47}, Index{48},
+                             Index{399}, Index{401}, Index{650}}) {
+      Matrix m(rows, cols);
+      fill_level_rows(rng, m, rows, cols);
+      Matrix whole = Matrix::Zero(cols, cols);
+      whole.diagonal().setConstant(kEps * kEps);
+      whole.selfadjointView<Eigen::Lower>().rankUpdate(m.transpose());
+      const Index b = std::min<Index>(std::max<Index>((cols / 8 / 16) * 16, 8), 128);  // Eigen's first block
+      Matrix head = Matrix::Zero(b, b);
+      head.diagonal().setConstant(kEps * kEps);
+      head.selfadjointView<Eigen::Lower>().rankUpdate(m.leftCols(b).transpose());
+      for (Index j = 0; j < b; ++j) {
+        for (Index i = j; i < b; ++i) {
+          ASSERT_TRUE(same_bits(head(i, j), whole(i, j))) << "cols " << cols << " rows " << rows << " G(" << i << ", " << j << ")";
+        }
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 800);
+}
+
+TEST(LexlsSolverFactor, FirstBlockRejectsOnlyWhereTheWholeAttemptRejects) {
+  Random rng(20261224);
+  Settings settings;
+  Index early = 0, passed_on = 0;
+  for (Index cols = 24; cols <= 72; ++cols) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const Index rows = cols + static_cast<Index>(rng.uniform(0.0, static_cast<double>(cols)));
+      detail::Workspace ws;
+      ws.reserve(cols, rows, 1);
+      ws.settings = &settings;
+      ws.n = cols;
+      ws.m = rows;
+      ws.eps = 1e-8;
+      fill_level_rows(rng, ws.M, rows, cols);
+      const bool rejects_early = detail::gram_first_block_rejects(ws, rows, cols);
+      Matrix whole = Matrix::Zero(cols, cols);
+      whole.diagonal().setConstant(ws.eps * ws.eps);
+      whole.selfadjointView<Eigen::Lower>().rankUpdate(ws.M.topLeftCorner(rows, cols).transpose());
+      const bool whole_accepts = detail::llt_lower_conditioned(whole, detail::kNormalConditioning);
+      if (cols < 32) {
+        ASSERT_FALSE(rejects_early) << "unblocked sizes are left to the whole attempt";
+        continue;
+      }
+      if (rejects_early) {
+        ASSERT_FALSE(whole_accepts) << "cols " << cols << " trial " << trial;
+        ++early;
+      } else {
+        ++passed_on;
+      }
+    }
+  }
+  // Both outcomes of the early test are exercised.
+  EXPECT_GT(early, 50);
+  EXPECT_GT(passed_on, 50);
 }
 
 }  // namespace
