@@ -580,16 +580,17 @@ bool LevelSolver::vertex_passive_set(Index guard) {
     if (at_upper || at_lower) ws.vertex_rows[static_cast<std::size_t>(at_bound++)] = {i, at_upper};
   }
   // Start from the active set with its coefficients clamped at zero: the first interpolation
-  // then removes every row of the wrong sign at once.
+  // then removes every row of the wrong sign at once. mu holds the least-squares coefficients z
+  // of the current passive set throughout: they are solved again only where it changes (a
+  // removal pass, a row joined), so a dependent row's rejection or the first step solves none.
   Index kept = 0;  // the entries of ws.y_g still Yᵀ g (signed_multipliers)
   signed_multipliers(&kept);
   for (Index c = 0; c < ws.k; ++c) ws.basic_z[c] = ws.hard_inequality_at(c) ? std::max(ws.mu[c], 0.0) : ws.mu[c];
   for (Index steps = 0;; ++steps) {
     if (steps > guard) return false;
-    // Inner loop: the least-squares coefficients z (mu) on the passive set; if some inequality's
-    // is not positive, move from basic_z toward z as far as every coefficient stays ≥ 0 and
-    // remove the rows that reach zero (the objective ‖g − N c‖ decreases along the way).
-    signed_multipliers(&kept);
+    // Inner loop: with the least-squares coefficients z (mu) on the passive set, if some
+    // inequality's is not positive, move from basic_z toward z as far as every coefficient stays
+    // ≥ 0 and remove the rows that reach zero (the objective ‖g − N c‖ decreases along the way).
     double alpha = 1.0;
     Index first = -1;
     for (Index c = 0; c < ws.k; ++c) {
@@ -610,6 +611,7 @@ bool LevelSolver::vertex_passive_set(Index guard) {
         kept = std::min(kept, c);
         for (Index t = c; t < ws.k; ++t) ws.basic_z[t] = ws.basic_z[t + 1];
       }
+      signed_multipliers(&kept);
       continue;
     }
     for (Index c = 0; c < ws.k; ++c) ws.basic_z[c] = ws.mu[c];
@@ -649,9 +651,10 @@ bool LevelSolver::vertex_passive_set(Index guard) {
       ws.status[static_cast<std::size_t>(best)] = Row::kInactive;
       if (excluded_count == kVertexExcluded) return false;
       excluded[static_cast<std::size_t>(excluded_count++)] = best;
-      continue;
+      continue;  // hard_add changed nothing: mu is still z
     }
     ws.basic_z[ws.k - 1] = 0.0;
+    signed_multipliers(&kept);
   }
 }
 
