@@ -37,12 +37,17 @@ bool r_append_last_column(Workspace& ws, Index rr) {
   c.noalias() = ws.Q.block(0, ws.k, ws.n, old_r).transpose() * ws.g.head(ws.n);
   ws.R.topLeftCorner(old_r, old_r).transpose().triangularView<Eigen::Lower>().solveInPlace(c);
   const double rho_sq = qhq - c.squaredNorm();
-  if (!(rho_sq > 1e-8 * qhq) || !(rho_sq > 0.0)) return false;
+  if (!(rho_sq > 1e-8 * qhq) || !(rho_sq > 0.0)) {
+    ws.r_near_singular = true;
+    return false;
+  }
   ws.R(old_r, old_r) = std::sqrt(rho_sq);
   ws.R.row(old_r).head(old_r).setZero();
   ++ws.info.factorization_updates;
   ws.d_stale = true;
-  return factor_well_conditioned(ws);
+  if (factor_well_conditioned(ws)) return true;
+  ws.r_near_singular = true;
+  return false;
 }
 
 // Removes objective row i from R (RᵀR −= u uᵀ with u = Zᵀ a_i), by the LINPACK downdate.
@@ -55,7 +60,10 @@ bool r_remove_row(Workspace& ws, Index i) {
   ws.z.head(rr) = u;
   ws.R.topLeftCorner(rr, rr).transpose().triangularView<Eigen::Lower>().solveInPlace(ws.z.head(rr));
   const double norm_sq = ws.z.head(rr).squaredNorm();
-  if (!(norm_sq < 1.0 - 1e-8)) return false;
+  if (!(norm_sq < 1.0 - 1e-8)) {
+    ws.r_near_singular = true;  // 1 − ‖R⁻ᵀu‖² = det(R_new)² / det(R)²: W without row i leaves a direction to ε
+    return false;
+  }
   double alpha = std::sqrt(1.0 - norm_sq);
   // Rotations from the bottom; cosines in mu, sines in g.
   for (Index c = rr - 1; c >= 0; --c) {
@@ -119,8 +127,10 @@ void rebuild_r(Workspace& ws, Index begin, Index end) {
   const Index rr = ws.r();
   Index rows = 0;
   for (Index i = begin; i < end; ++i) rows += is_objective(ws.status[static_cast<std::size_t>(i)]) ? 1 : 0;
+  const bool near_singular = ws.r_near_singular;
   ws.r_valid = true;
   ws.r_normal = false;
+  ws.r_near_singular = false;
   ws.d_stale = false;
   ++ws.info.refactorizations;
   // Gather the objective rows, then M = [A_W | b − y] (Q_Z) in one product. Single-variable
@@ -148,7 +158,7 @@ void rebuild_r(Workspace& ws, Index begin, Index end) {
   }
   // With fewer rows than free directions, A_W Z is rank deficient: the Gram matrix is held
   // up by ε² alone and cholesky_r would fail its conditioning test.
-  if (rows >= rr && cholesky_r(ws, rows, rr)) return;
+  if (rows >= rr && cholesky_r(ws, rows, rr, near_singular)) return;
   if (rows <= 2 * rr) {
     fold_rows_into_r(ws, rows, rr);
     return;
@@ -271,6 +281,24 @@ void gram_lower(Workspace& ws, Index rows, Index cols) {
   gram.selfadjointView<Eigen::Lower>().rankUpdate(ws.M.topLeftCorner(rows, cols).transpose());
 }
 
+// The block loop of Eigen 3.4's llt_inplace<double, Lower>::blocked over gram with diagonal
+// blocks of block_size, each pivot shown to the watch: false as soon as a block's factorization
+// stops (a pivot not positive, or the watch gave up).
+bool llt_blocks_watched(Eigen::Ref<Matrix> gram, Index block_size, PivotWatch& watch) {
+  const Index size = gram.rows();
+  for (Index k = 0; k < size; k += block_size) {
+    const Index bs = std::min(block_size, size - k);
+    const Index rs = size - k - bs;
+    Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a11(gram, k, k, bs, bs);
+    Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a21(gram, k + bs, k, rs, bs);
+    Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a22(gram, k + bs, k + bs, rs, rs);
+    if (llt_unblocked_watched(a11, watch) >= 0) return false;
+    if (rs > 0) a11.adjoint().template triangularView<Eigen::Upper>().template solveInPlace<Eigen::OnTheRight>(a21);
+    if (rs > 0) a22.template selfadjointView<Eigen::Lower>().rankUpdate(a21, -1.0);
+  }
+  return true;
+}
+
 }  // namespace
 
 // Eigen 3.4's llt_inplace<double, Lower>::blocked (what Eigen::LLT<Ref<Matrix>, Lower> runs,
@@ -282,43 +310,49 @@ bool llt_lower_conditioned(Eigen::Ref<Matrix> gram, double conditioning) {
   const Index size = gram.rows();
   if (size < kLltBlockedFrom) {
     if (llt_unblocked_watched(gram, watch) >= 0) return false;
-  } else {
-    const Index block_size = llt_block_size(size);
-    for (Index k = 0; k < size; k += block_size) {
-      const Index bs = std::min(block_size, size - k);
-      const Index rs = size - k - bs;
-      Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a11(gram, k, k, bs, bs);
-      Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a21(gram, k + bs, k, rs, bs);
-      Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a22(gram, k + bs, k + bs, rs, rs);
-      if (llt_unblocked_watched(a11, watch) >= 0) return false;
-      if (rs > 0) a11.adjoint().template triangularView<Eigen::Upper>().template solveInPlace<Eigen::OnTheRight>(a21);
-      if (rs > 0) a22.template selfadjointView<Eigen::Lower>().rankUpdate(a21, -1.0);
-    }
+  } else if (!llt_blocks_watched(gram, llt_block_size(size), watch)) {
+    return false;
   }
   const auto diag = gram.diagonal().cwiseAbs();
   return diag.minCoeff() > conditioning * diag.maxCoeff();
 }
 
-// llt_lower_conditioned's verdict on its first diagonal block, decided from the Gram matrix of
-// M's first b columns alone: for cols ≥ kLltBlockedFrom the blocked factorization's first step
-// is the unblocked one on G(0:b, 0:b) alone (b = llt_block_size(cols): 8 below 128 columns),
-// and Eigen's rank update computes that block of G bit for bit the same from M's first b
-// columns as from all cols of them (the same kernels over the same depth for it:
-// LexlsSolverFactor checks it over the sizes and depths a level has). So the b × b Gram matrix,
-// factored by the same code on the same storage (R's top-left corner), rejects exactly when the
-// whole attempt would reject within its first b pivots, for b² entries of G instead of cols²
-// (each a dot product over the rows). True when rejected there (R's corner is then scratch);
-// false when the whole attempt must decide. Below kLltBlockedFrom columns (unblocked) it is not
-// tried: on the deferrable stop's scan cycle the same test on the first 8 of 26–31 columns
-// rejected too seldom to pay for itself (29.89 → 29.94 M instructions).
-bool gram_first_block_rejects(Workspace& ws, Index rows, Index cols) {
+// The leading blocks of the same factorization with diagonal blocks of block_size over gram,
+// each pivot watched for `conditioning`: false as soon as the pivots so far fail it (or one is
+// not positive); true when all of gram's blocks passed (no final test).
+bool llt_leading_blocks_pass(Eigen::Ref<Matrix> gram, Index block_size, double conditioning) {
+  PivotWatch watch{conditioning};
+  return llt_blocks_watched(gram, block_size, watch);
+}
+
+// llt_lower_conditioned's verdict on its leading diagonal blocks, decided from the Gram matrix
+// of M's leading columns alone. For cols ≥ kLltBlockedFrom the factorization is blocked (blocks
+// of b = llt_block_size(cols): 8 below 128 columns), and its leading c × c part (c a multiple of
+// b) comes out bit for bit the same from G(0:c, 0:c) alone: Eigen's rank update computes that
+// block of G the same from M's first c columns as from all cols of them, and each block step's
+// triangular solve and rank update compute the rows and columns below c independently of those
+// above them (LexlsSolverFactor checks both over the sizes and depths a level has). So the
+// c × c Gram matrix, factored by the same block loop on the same storage (R's top-left corner),
+// rejects exactly when the whole attempt would reject within its first c pivots, for c²
+// entries of G instead of cols² (each a dot product over the rows). Tried for c = b alone, and,
+// when the rebuild follows an update that found R near singular (likely_rejected: a failed
+// downdate or column append, or the conditioning test; after those the attempt was rejected 261
+// times in 262 on the deferrable stop's scan cycle's replayed run, by pivot 8–48 on paper-fig4's
+// dear cycles), for c = b, 2b, 4b, … below cols, each from scratch (the doubling costs an
+// accepted attempt up to ~45 % more, which other rebuilds do not risk; stopping the doubling at
+// 2/3 of cols instead cost the scan cycle 28.92 → 28.96 M instructions). True when rejected
+// there (R's corner is then scratch); false when the whole attempt must decide. The answer
+// never depends on likely_rejected, only the work. Below kLltBlockedFrom columns (unblocked) it
+// is not tried: on the scan cycle the first 8 of 26–31 columns rejected too seldom to pay.
+bool gram_leading_blocks_reject(Workspace& ws, Index rows, Index cols, bool likely_rejected) {
   if (cols < kLltBlockedFrom) return false;
   const Index b = llt_block_size(cols);
-  gram_lower(ws, rows, b);
-  Eigen::Ref<Matrix> head = ws.R.topLeftCorner(b, b);
-  Eigen::Block<Eigen::Ref<Matrix>, Eigen::Dynamic, Eigen::Dynamic> a11(head, 0, 0, b, b);
-  PivotWatch watch{kNormalConditioning};
-  return llt_unblocked_watched(a11, watch) >= 0;
+  const Index last = likely_rejected ? cols - 1 : b;
+  for (Index c = b; c <= last && c < cols; c *= 2) {
+    gram_lower(ws, rows, c);
+    if (!llt_leading_blocks_pass(ws.R.topLeftCorner(c, c), b, kNormalConditioning)) return true;
+  }
+  return false;
 }
 
 // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
@@ -329,10 +363,10 @@ bool gram_first_block_rejects(Workspace& ws, Index rows, Index cols) {
 // most ~1e-8 relative); otherwise false, and the caller folds M's rows by Givens rotations
 // or triangularizes it by Householder reflections. A factor from here is marked r_normal:
 // the level's optimum is then refined once from the true residual before it is accepted
-// (iterative refinement, see iterate). A rejection within the first diagonal block is found
-// from that block's Gram matrix alone (gram_first_block_rejects), with the same verdict.
-bool cholesky_r(Workspace& ws, Index rows, Index cols) {
-  if (gram_first_block_rejects(ws, rows, cols)) return false;
+// (iterative refinement, see iterate). A rejection within the leading diagonal blocks is found
+// from their Gram matrix alone (gram_leading_blocks_reject), with the same verdict.
+bool cholesky_r(Workspace& ws, Index rows, Index cols, bool likely_rejected) {
+  if (gram_leading_blocks_reject(ws, rows, cols, likely_rejected)) return false;
   gram_lower(ws, rows, cols);
   auto gram = ws.R.topLeftCorner(cols, cols);
   if (!llt_lower_conditioned(gram, kNormalConditioning)) return false;

@@ -61,6 +61,7 @@ struct BoundSteps {
 // Minimizes ‖v‖² of the rows [begin, end) over the current affine set (see the file comment).
 Status LevelSolver::solve_level(Index begin, Index end, std::span<const RowState> guess) {
   ws.r_valid = false;
+  ws.r_near_singular = false;
   w_fell_below_r = false;
   polish_rounds = 0;
   vertex_optimal = vertex_stuck = false;
@@ -153,7 +154,10 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       } else if (exact_next) {
         exact_step(begin, end);
       } else {
-        if (ws.d_stale && !factor_well_conditioned(ws)) ws.r_valid = false;
+        if (ws.d_stale && ws.r_valid && !factor_well_conditioned(ws)) {
+          ws.r_valid = false;
+          ws.r_near_singular = true;  // the rebuild's normal equations are then most likely rejected
+        }
         if (!ws.r_valid) rebuild_r(ws, begin, end);
         if (ws.d_stale) recompute_d(ws);
         solve_step(ws);

@@ -62,6 +62,7 @@ void Workspace::start(const Eigen::Ref<const Vector>* x0, bool identity_q) {
   k = 0;
   updates_since_refactor = 0;
   r_valid = false;
+  r_near_singular = false;
   packets_ready = false;  // h may be another hierarchy
   if (identity_q) reset_q();
   std::fill(status.begin(), status.begin() + m, Row::kPending);

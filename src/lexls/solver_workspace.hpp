@@ -151,6 +151,8 @@ struct Workspace {
   Vector d, z;                     // (n) each
   bool r_valid = false;
   bool r_normal = false;           // R was last rebuilt from the normal equations (cholesky_r)
+  bool r_near_singular = false;    // R was discarded by an update that found it near singular (a
+                                   // work hint for the next rebuild, rebuild_r; never an answer's)
   bool d_stale = false;
   Index level_begin_ = 0, level_end_ = 0;  // rows of the level being solved (W's rows)
   double eps = 0.0;                // step regularization of the current level

@@ -2,9 +2,9 @@
 // equations) must give Eigen::LLT's factor bit for bit where it accepts, and the verdict of
 // Eigen::LLT followed by the conditioning test (L's diagonal ratio above kNormalConditioning)
 // everywhere, though it stops at the first pivot that decides a rejection (doc/solver.md,
-// "Factorization updates"). gram_first_block_rejects (cholesky_r's rejection from the first
-// diagonal block's Gram matrix alone) must see that block bit for bit as the whole rank update
-// computes it, and so reject only where the whole attempt rejects.
+// "Factorization updates"). gram_leading_blocks_reject (cholesky_r's rejection from the leading
+// diagonal blocks' Gram matrix alone) must see those blocks bit for bit as the whole rank update
+// and the whole factorization compute them, and so reject only where the whole attempt rejects.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -90,7 +90,7 @@ void fill_level_rows(Random& rng, Matrix& m, Index rows, Index cols) {
   for (Index j = 0; j < weak; ++j) m.col(weak).head(rows) += rng.normal() * m.col(j).head(rows);
 }
 
-TEST(LexlsSolverFactor, FirstBlockGramIsTheWholeRankUpdatesBitForBit) {
+TEST(LexlsSolverFactor, LeadingGramBlocksAreTheWholeRankUpdatesBitForBit) {
   constexpr double kEps = 1e-8;
   Random rng(20261222);
   Index checked = 0;
@@ -106,21 +106,50 @@ TEST(LexlsSolverFactor, FirstBlockGramIsTheWholeRankUpdatesBitForBit) {
       whole.diagonal().setConstant(kEps * kEps);
       whole.selfadjointView<Eigen::Lower>().rankUpdate(m.transpose());
       const Index b = std::min<Index>(std::max<Index>((cols / 8 / 16) * 16, 8), 128);  // Eigen's first block
-      Matrix head = Matrix::Zero(b, b);
-      head.diagonal().setConstant(kEps * kEps);
-      head.selfadjointView<Eigen::Lower>().rankUpdate(m.leftCols(b).transpose());
-      for (Index j = 0; j < b; ++j) {
-        for (Index i = j; i < b; ++i) {
-          ASSERT_TRUE(same_bits(head(i, j), whole(i, j))) << "cols " << cols << " rows " << rows << " G(" << i << ", " << j << ")";
+      for (Index c = b; c < cols; c *= 2) {  // the leading parts gram_leading_blocks_reject forms
+        Matrix head = Matrix::Zero(c, c);
+        head.diagonal().setConstant(kEps * kEps);
+        head.selfadjointView<Eigen::Lower>().rankUpdate(m.leftCols(c).transpose());
+        for (Index j = 0; j < c; ++j) {
+          for (Index i = j; i < c; ++i) {
+            ASSERT_TRUE(same_bits(head(i, j), whole(i, j))) << "cols " << cols << " rows " << rows << " c " << c << " G(" << i << ", " << j << ")";
+          }
         }
+        ++checked;
       }
-      ++checked;
     }
   }
-  EXPECT_GT(checked, 800);
+  EXPECT_GT(checked, 2000);
 }
 
-TEST(LexlsSolverFactor, FirstBlockRejectsOnlyWhereTheWholeAttemptRejects) {
+// The blocked factorization's leading c × c part (c a multiple of the block) from G(0:c, 0:c)
+// alone is the whole factorization's, bit for bit.
+TEST(LexlsSolverFactor, LeadingBlocksOfTheBlockedLltAreTheSameFromTheirOwnGram) {
+  Random rng(20261226);
+  Index checked = 0;
+  for (Index size = 32; size <= 160; size += (size < 96 ? 1 : 16)) {
+    for (int trial = 0; trial < 3; ++trial) {
+      const Index rows = size + static_cast<Index>(rng.uniform(0.0, 2.0 * static_cast<double>(size)));
+      const Matrix g = gram_of_rows(rng, rows, size, -1, 1.0);  // positive definite: no block stops
+      const Index b = std::min<Index>(std::max<Index>((size / 8 / 16) * 16, 8), 128);
+      Matrix whole = g;
+      ASSERT_TRUE(detail::llt_leading_blocks_pass(whole, b, 0.0)) << "size " << size;
+      for (Index c = b; c < size; c *= 2) {
+        Matrix head = g.topLeftCorner(c, c);
+        ASSERT_TRUE(detail::llt_leading_blocks_pass(head, b, 0.0));
+        for (Index j = 0; j < c; ++j) {
+          for (Index i = j; i < c; ++i) {
+            ASSERT_TRUE(same_bits(head(i, j), whole(i, j))) << "size " << size << " c " << c << " L(" << i << ", " << j << ")";
+          }
+        }
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 500);
+}
+
+TEST(LexlsSolverFactor, LeadingBlocksRejectOnlyWhereTheWholeAttemptRejects) {
   Random rng(20261224);
   Settings settings;
   Index early = 0, passed_on = 0;
@@ -134,7 +163,8 @@ TEST(LexlsSolverFactor, FirstBlockRejectsOnlyWhereTheWholeAttemptRejects) {
       ws.m = rows;
       ws.eps = 1e-8;
       fill_level_rows(rng, ws.M, rows, cols);
-      const bool rejects_early = detail::gram_first_block_rejects(ws, rows, cols);
+      const bool likely = trial % 2 == 0;  // the prefixes doubled, or the first block alone
+      const bool rejects_early = detail::gram_leading_blocks_reject(ws, rows, cols, likely);
       Matrix whole = Matrix::Zero(cols, cols);
       whole.diagonal().setConstant(ws.eps * ws.eps);
       whole.selfadjointView<Eigen::Lower>().rankUpdate(ws.M.topLeftCorner(rows, cols).transpose());
