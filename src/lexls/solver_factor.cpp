@@ -358,9 +358,11 @@ bool gram_leading_blocks_reject(Workspace& ws, Index rows, Index cols, bool like
 // R, d from the normal equations of M(0:rows, 0:cols+1) = [A_W Z | b_W − y_W]:
 // RᵀR = (A_W Z)ᵀ(A_W Z) + ε² I by a Cholesky factorization, Rᵀ d = (A_W Z)ᵀ (b_W − y_W).
 // About rows·r² + r³/3 flops against Householder's 2 (rows + r) r², and a symmetric rank
-// update that runs at matrix-product speed. Accepted only when R is well conditioned
-// (diagonal ratio above kNormalConditioning, so that the squared condition number costs at
-// most ~1e-8 relative); otherwise false, and the caller folds M's rows by Givens rotations
+// update that runs at matrix-product speed. Accepted only when L's diagonal ratio is above
+// kNormalConditioning. That ratio bounds κ(R) from below only: it does not keep the squared
+// condition number's cost to ~1e-8 relative (after failed updates it accepted factors with
+// κ(R) 8.5e6–2.0e8 whose steps R⁻¹d were off by up to 3.3e-3, doc/benchmarks.md §1.6 "The
+// normal equations' accuracy"); otherwise false, and the caller folds M's rows by Givens rotations
 // or triangularizes it by Householder reflections. A factor from here is marked r_normal:
 // the level's optimum is then refined once from the true residual before it is accepted
 // (iterative refinement, see iterate). A rejection within the leading diagonal blocks is found
