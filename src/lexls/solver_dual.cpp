@@ -178,8 +178,9 @@ bool DualPath::dual_eligible() const {
 // unconstrained minimum x = G⁻¹ c = J₀ ũ_c is left to dual_solve, which needs it only when no
 // active set is formed first); the active basis starts empty (k = 0). False when G
 // is not clearly positive definite (L's diagonal ratio at most kNormalConditioning, as for
-// cholesky_r: the squared condition number then costs at most ~1e-8 relative, which
-// dual_refine removes).
+// cholesky_r). That ratio bounds κ(L) from below only, so it does not cap what the squared
+// condition number costs (doc/solver.md, "Factorization updates", measured for cholesky_r);
+// dual_refine's steps on the true residual and the final checks decide the answer.
 //
 // L and J₀ are kept for the next solve. When the last level's rows agree bitwise with those
 // they came from in their first `lead` columns (a controller's: the jerk columns, which the
