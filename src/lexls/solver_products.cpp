@@ -131,9 +131,15 @@ void index_packets(Workspace& ws) {
         for (; mask != 0; mask &= mask - 1) index[next++] = static_cast<std::int32_t>(first + std::countr_zero(mask));
       }
     }
-    // The block's packets as runs of consecutive ones: (first, past the last) each.
+    // The block's packets as runs of consecutive ones: (first, past the last) each; an empty run
+    // (run_end == run_first) is none.
     ws.block_begin[static_cast<std::size_t>(top / kBlockRows)] = next_block;
     std::int32_t run_first = 0, run_end = 0;
+    const auto close_run = [&] {
+      if (run_end == run_first) return;
+      ws.block_index[static_cast<std::size_t>(next_block++)] = run_first;
+      ws.block_index[static_cast<std::size_t>(next_block++)] = run_end;
+    };
     for (Index w = 0; w < words; ++w) {
       for (std::uint64_t bits = seen[w]; bits != 0; bits &= bits - 1) {
         const auto p = static_cast<std::int32_t>(w * 64 + std::countr_zero(bits));
@@ -141,18 +147,12 @@ void index_packets(Workspace& ws) {
           ++run_end;
           continue;
         }
-        if (run_end > run_first) {
-          ws.block_index[static_cast<std::size_t>(next_block++)] = run_first;
-          ws.block_index[static_cast<std::size_t>(next_block++)] = run_end;
-        }
+        close_run();
         run_first = p;
         run_end = p + 1;
       }
     }
-    if (run_end > run_first) {
-      ws.block_index[static_cast<std::size_t>(next_block++)] = run_first;
-      ws.block_index[static_cast<std::size_t>(next_block++)] = run_end;
-    }
+    close_run();
   }
   ws.packet_begin[static_cast<std::size_t>(ws.m)] = next;
   ws.block_begin[static_cast<std::size_t>((ws.m + kBlockRows - 1) / kBlockRows)] = next_block;
