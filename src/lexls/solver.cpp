@@ -21,6 +21,7 @@
 #include "solver_dual.hpp"
 #include "solver_level.hpp"
 #include "solver_polish.hpp"
+#include "solver_products.hpp"
 #include "solver_workspace.hpp"
 
 namespace crowdwalk::lexls {
@@ -62,16 +63,18 @@ void resize_vector(Vector& v, Index size) {
 }
 
 // Per-row data: single-variable rows (the first nonzero, then whether a second follows:
-// detail::next_nonzero, eight entries a test where they are zero), norms (vectorized; a
-// single-variable row's is |c|, which is what the norm computes: sqrt(fl(c²)) = |c| in binary
-// floating point where c² neither overflows nor underflows, and the other terms are zeros). A
-// non-finite entry makes its row's norm NaN or ∞; validate() then names it (and throws). A row of
-// finite entries whose norm is above kMaxRowNorm cannot be represented (its square, the Gram
-// matrix of the dual path and its products with x overflow): it is refused by name with the
-// limit, rather than solved wrong.
+// detail::next_nonzero, eight entries a test where they are zero), norms (detail::row_norm:
+// Eigen's row.norm() bit for bit, its loop bounds found once a solve; a single-variable row's is
+// |c|, which is what the norm computes: sqrt(fl(c²)) = |c| in binary floating point where c²
+// neither overflows nor underflows, and the other terms are zeros). A non-finite entry makes its
+// row's norm NaN or ∞; validate() then names it (and throws). A row of finite entries whose norm
+// is above kMaxRowNorm cannot be represented (its square, the Gram matrix of the dual path and
+// its products with x overflow): it is refused by name with the limit, rather than solved wrong.
+// Both are found by one comparison a row (NaN compares false).
 void prepare_rows(detail::Workspace& ws, const Hierarchy& hierarchy) {
-  double largest_norm = 0.0;
+  bool refused = false;  // some norm is above kMaxRowNorm, ∞ or NaN
   const Index n = ws.n;
+  const detail::NormShape shape(n);
   for (Index i = 0; i < ws.m; ++i) {
     const auto row = hierarchy.A.row(i);
     const double* entries = row.data();
@@ -81,10 +84,10 @@ void prepare_rows(detail::Workspace& ws, const Hierarchy& hierarchy) {
     ws.simple_var[static_cast<std::size_t>(i)] = var;
     ws.simple_coef[i] = coef;
     const double size = std::abs(coef);
-    ws.row_norm[i] = var >= 0 && size > 1e-150 && size < 1e150 ? size : row.norm();
-    largest_norm = std::max(largest_norm, ws.row_norm[i]);  // NaN is not larger: checked below
+    ws.row_norm[i] = var >= 0 && size > 1e-150 && size < 1e150 ? size : detail::row_norm(entries, shape);
+    refused |= !(ws.row_norm[i] <= kMaxRowNorm);
   }
-  if (largest_norm <= kMaxRowNorm && ws.row_norm.head(ws.m).allFinite()) return;
+  if (!refused) return;
   hierarchy.validate();  // names a non-finite entry
   char limit[32];
   std::snprintf(limit, sizeof limit, "%g", kMaxRowNorm);

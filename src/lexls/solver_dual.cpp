@@ -412,7 +412,7 @@ void DualPath::dual_gram(Index begin, Index lead) {
   // of the dense n × m_P (a controller's last level, 108 rows, ~17 % of its entries nonzero: as
   // dear; LexLS's 88-variable file: cheaper).
   const Index rows = gram_rows;
-  gram_sparse = kGatheredProducts && 5 * entries + 10 * rows < rows * ws.n;
+  gram_sparse = kUnfusedMultiplyAdd && 5 * entries + 10 * rows < rows * ws.n;
   if (!gram_sparse) return;
   for (Index r = 0; r < rows; ++r) {
     Index& nonzeros = gram_nz[static_cast<std::size_t>(r)];

@@ -261,7 +261,7 @@ void transpose_times_gathered(const Workspace& ws, Index begin, Index count, con
                               const double* v, Vector& out) {
   const Index n = ws.n;
   const Eigen::Map<const Vector> vv(v, count);
-  if (!kGatheredProducts || rows.nz == nullptr || n < 2 || count >= 128 || !vv.allFinite()) {
+  if (!kUnfusedMultiplyAdd || rows.nz == nullptr || n < 2 || count >= 128 || !vv.allFinite()) {
     out.head(n).noalias() = ws.h->A.middleRows(begin, count).transpose() * vv;
     return;
   }

@@ -15,6 +15,8 @@
 // 0 · v_j = ±0 to it is exact, for finite v. Skipping those packets therefore gives Eigen's
 // result bit for bit; the last row of an odd count (which Eigen finishes with half packets on
 // wider SIMD) and a product of one row (Eigen's dot product) are left to Eigen itself.
+//
+// Also a row's norm in Eigen's order (row_norm, prepare_rows's), its loop bounds found once a solve.
 #pragma once
 
 #include <span>
@@ -75,14 +77,53 @@ struct GatheredRows {
   const Index* nz = nullptr;
 };
 
-// True where transpose_times_gathered can give Eigen's bits: its kernel's multiply-adds are a
-// product then a sum, separately rounded (no fused multiply-add, in Eigen's packets or by the
-// compiler), as in the default x86-64 build.
+// True where a product then a sum is rounded twice, as written (no fused multiply-add, in Eigen's
+// packets or by the compiler), as in the default x86-64 build: where transpose_times_gathered
+// and row_norm can give Eigen's bits by their own code for Eigen's operations.
 #if defined(EIGEN_HAS_SINGLE_INSTRUCTION_MADD) || defined(__FP_FAST_FMA)
-inline constexpr bool kGatheredProducts = false;
+inline constexpr bool kUnfusedMultiplyAdd = false;
 #else
-inline constexpr bool kGatheredProducts = true;
+inline constexpr bool kUnfusedMultiplyAdd = true;
 #endif
+
+// The ends of the packets in Eigen's sum of a row's n squares (row_norm): of its whole pairs of
+// packets (Eigen's alignedEnd2) and of its whole packets (alignedEnd). The same for every row of
+// a solve: found once, where Eigen finds them at each row.
+struct NormShape {
+  Index n = 0, pairs_end = 0, packets_end = 0;
+  explicit NormShape(Index size)
+      : n(size), pairs_end(size / (2 * kPacketDoubles) * 2 * kPacketDoubles),
+        packets_end(size / kPacketDoubles * kPacketDoubles) {}
+};
+
+// ‖e‖ of a row of A (its n = shape.n entries from e), bitwise Eigen's `RowMatrix::row(i).norm()`,
+// the square root of squaredNorm, a redux of the squares (redux_impl, LinearVectorizedTraversal;
+// the squares are an expression without direct access, so its packets are the P consecutive
+// entries from entry 0 whatever the row's address): two packet accumulators, the first two
+// packets' squares, then packets 2q and 2q + 1 added to one each up to the last whole pair; their
+// sum; the square of the packet past the pairs, if whole, added; its lanes summed (predux); then
+// the entries past the last whole packet one by one, each square added. Eigen's own norm where
+// that is not its order (fewer than 2P entries: one accumulator, or none) or the compiler may
+// fuse its products and sums (!kUnfusedMultiplyAdd).
+inline double row_norm(const double* e, const NormShape& shape) {
+  using Packet = Eigen::internal::packet_traits<double>::type;
+  constexpr Index kPacket = kPacketDoubles;
+  if (!kUnfusedMultiplyAdd || shape.pairs_end == 0) return Eigen::Map<const Eigen::RowVectorXd>(e, shape.n).norm();
+  const auto square = [e](Index j) {
+    const Packet p = Eigen::internal::ploadu<Packet>(e + j);
+    return Eigen::internal::pmul(p, p);
+  };
+  Packet even = square(0), odd = square(kPacket);
+  for (Index j = 2 * kPacket; j < shape.pairs_end; j += 2 * kPacket) {
+    even = Eigen::internal::padd(even, square(j));
+    odd = Eigen::internal::padd(odd, square(j + kPacket));
+  }
+  even = Eigen::internal::padd(even, odd);
+  if (shape.packets_end > shape.pairs_end) even = Eigen::internal::padd(even, square(shape.pairs_end));
+  double sum = Eigen::internal::predux(even);
+  for (Index j = shape.packets_end; j < shape.n; ++j) sum += e[j] * e[j];
+  return std::sqrt(sum);
+}
 
 // out[0, n) = A[begin, begin + count)ᵀ v (v: count entries), bitwise Eigen's
 // `out.head(n).noalias() = A.middleRows(begin, count).transpose() * Map(v, count)`, from the rows'
@@ -92,7 +133,7 @@ inline constexpr bool kGatheredProducts = true;
 // output), in packets or one by one alike; the scatter adds the same products in the same order,
 // skipping only the products with a zero entry of A, which add ±0 to a sum that is never −0
 // (v finite), so they leave it as it is. Eigen's own product where that order is not the one
-// above or cannot be reproduced: !kGatheredProducts, n < 2 (a dot product), 128 rows or more
+// above or cannot be reproduced: !kUnfusedMultiplyAdd, n < 2 (a dot product), 128 rows or more
 // (Eigen then sums blocks of 16 rows separately), a non-finite v (0 × ∞ is NaN), rows.nz null
 // (nothing gathered).
 void transpose_times_gathered(const Workspace& ws, Index begin, Index count, const GatheredRows& rows,

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -320,6 +321,44 @@ TEST(LexlsSolverProducts, TransposeTimesGatheredWithANonFiniteVectorIsEigens) {
     EXPECT_EQ(std::isnan(expected[j]), j != 4) << "entry " << j;  // 1.5 × ∞ there
     EXPECT_TRUE(same_bits(expected[j], got[j]) || (std::isnan(expected[j]) && std::isnan(got[j]))) << "entry " << j;
   }
+}
+
+// row_norm (prepare_rows's ‖a_i‖) against Eigen's norm of the same row of a RowMatrix, for every
+// n from 1 to 90 (odd n: rows at both SIMD alignments; n < 4: Eigen's own norm): rows of planted
+// zero packets and −0s, magnitudes 2^-30..2^30 so that the order of the sum shows, squares that
+// underflow (1e-170) or overflow (1e160), and non-finite entries.
+TEST(LexlsSolverProducts, RowNormIsEigensNormBitForBit) {
+  Random rng(20261222);
+  Index order_sensitive = 0;  // rows where a plain left-to-right sum of the squares differs
+  for (Index n = 1; n <= 90; ++n) {
+    Hierarchy h = sparse_rows(rng, n, 24);
+    for (Index i = 0; i < 24; ++i) {
+      const auto packets = (n + 1) / 2;
+      if (i % 3 == 0) {  // whole packets of zeros, as the controller's rows have
+        for (Index p = 0; p < packets; ++p) {
+          if (rng.uniform() < 0.5) {
+            for (Index j = 2 * p; j < std::min(n, 2 * p + 2); ++j) h.A(i, j) = rng.uniform() < 0.2 ? -0.0 : 0.0;
+          }
+        }
+      }
+      const auto j = std::min<Index>(n - 1, static_cast<Index>(rng.uniform() * static_cast<double>(n)));
+      if (i == 20) h.A(i, j) = 1e-170 * spread(rng);
+      if (i == 21) h.A(i, j) = 1e160;
+      if (i == 22) h.A(i, j) = std::numeric_limits<double>::infinity();
+      if (i == 23) h.A(i, j) = std::nan("");
+    }
+    const detail::NormShape shape(n);
+    for (Index i = 0; i < 24; ++i) {
+      const double expected = h.A.row(i).norm();
+      const double got = detail::row_norm(h.A.row(i).data(), shape);
+      ASSERT_TRUE(same_bits(expected, got) || (std::isnan(expected) && std::isnan(got)))
+          << "n " << n << ", row " << i << ": " << expected << " vs " << got;
+      double plain = 0.0;
+      for (Index q = 0; q < n; ++q) plain += h.A(i, q) * h.A(i, q);
+      order_sensitive += same_bits(std::sqrt(plain), expected) ? 0 : 1;
+    }
+  }
+  EXPECT_GT(order_sensitive, 200);
 }
 
 }  // namespace
