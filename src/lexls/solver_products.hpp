@@ -114,14 +114,20 @@ inline double row_norm(const double* e, const NormShape& shape) {
     return Eigen::internal::pmul(p, p);
   };
   Packet even = square(0), odd = square(kPacket);
-  for (Index j = 2 * kPacket; j < shape.pairs_end; j += 2 * kPacket) {
+  const auto add_pair = [&](Index j) {
     even = Eigen::internal::padd(even, square(j));
     odd = Eigen::internal::padd(odd, square(j + kPacket));
+  };
+  Index j = 2 * kPacket;
+  for (; j + 2 * kPacket < shape.pairs_end; j += 4 * kPacket) {  // two pairs a step: the same sums in the same order
+    add_pair(j);
+    add_pair(j + 2 * kPacket);
   }
+  if (j < shape.pairs_end) add_pair(j);
   even = Eigen::internal::padd(even, odd);
   if (shape.packets_end > shape.pairs_end) even = Eigen::internal::padd(even, square(shape.pairs_end));
   double sum = Eigen::internal::predux(even);
-  for (Index j = shape.packets_end; j < shape.n; ++j) sum += e[j] * e[j];
+  for (Index q = shape.packets_end; q < shape.n; ++q) sum += e[q] * e[q];
   return std::sqrt(sum);
 }
 
