@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstring>
+
+#include "solver_simd.hpp"
 
 namespace crowdwalk::lexls::detail {
 
@@ -262,7 +265,8 @@ void transpose_times_gathered(const Workspace& ws, Index begin, Index count, con
   const Index n = ws.n;
   const Eigen::Map<const Vector> vv(v, count);
   if (!kUnfusedMultiplyAdd || rows.nz == nullptr || n < 2 || count >= 128 || !vv.allFinite()) {
-    out.head(n).noalias() = ws.h->A.middleRows(begin, count).transpose() * vv;
+    const RowMatrix& a = ws.h->A;
+    colmajor_times_assign(ColMajorView{a.data() + begin * a.outerStride(), n, count, a.outerStride()}, v, out.data());
     return;
   }
   double* o = out.data();
@@ -285,6 +289,147 @@ void transpose_times_gathered(const Workspace& ws, Index begin, Index count, con
       for (Index j = 0; j < n; ++j) o[j] += a[j] * vr;
     }
   }
+}
+
+}  // namespace crowdwalk::lexls::detail
+
+namespace crowdwalk::lexls::detail {
+
+namespace {
+
+// Eigen's column blocks of general_matrix_vector_product<ColMajor>::run: all columns below 128,
+// else 16 (4 for a column stride of 32000 bytes or more).
+Index colmajor_block_cols(const ColMajorView& a) {
+  if (a.cols < 128) return a.cols;
+  return a.stride * static_cast<Index>(sizeof(double)) < 32000 ? 16 : 4;
+}
+
+// Rows [row0, row0 + Vectors · lanes) of out += α A x, V a vector of `lanes` doubles (entries of
+// one column of A): per column block, the accumulators from +0, then a_ij x_j + c for each column
+// j in order, then c α + out (Eigen's pmadd(a, b, c) = a b + c, unfused). Inlined into each
+// instance below, so that it is compiled for the instance's instruction set.
+template <typename V, Index Vectors>
+[[gnu::always_inline]] inline void colmajor_rows(const ColMajorView& a, const double* x, double alpha, double* out,
+                                                 Index row0, Index block_cols) {
+  constexpr Index kLanes = static_cast<Index>(sizeof(V) / sizeof(double));
+  V va;  // α in every lane
+  for (Index l = 0; l < kLanes; ++l) va[l] = alpha;
+  for (Index j2 = 0; j2 < a.cols; j2 += block_cols) {
+    const Index jend = std::min(j2 + block_cols, a.cols);
+    V c[Vectors];
+    for (Index r = 0; r < Vectors; ++r) c[r] = V{};  // +0 in every lane
+    const double* col = a.data + j2 * a.stride + row0;
+    for (Index j = j2; j < jend; ++j, col += a.stride) {
+      V b;  // x_j in every lane
+      for (Index l = 0; l < kLanes; ++l) b[l] = x[j];
+      for (Index r = 0; r < Vectors; ++r) {
+        V e;  // unaligned loads and stores through locals (memcpy), so that c stays in registers
+        std::memcpy(&e, col + kLanes * r, sizeof e);
+        c[r] = e * b + c[r];
+      }
+    }
+    for (Index r = 0; r < Vectors; ++r) {
+      V o;
+      std::memcpy(&o, out + row0 + kLanes * r, sizeof o);
+      o = c[r] * va + o;
+      std::memcpy(out + row0 + kLanes * r, &o, sizeof o);
+    }
+  }
+}
+
+using Pair = double __attribute__((vector_size(16)));  // two rows (SSE2)
+using Quad = double __attribute__((vector_size(32)));  // four rows (AVX)
+
+// Rows from `row` by V's, in Eigen's steps: blocks of 8 V's while they fit, then at most one
+// block of 4, then of 3, 2 and 1 (fewer than lanes rows left); returns the first row left.
+// Inlined into both instances.
+template <typename V>
+[[gnu::always_inline]] inline Index colmajor_steps(const ColMajorView& a, const double* x, double alpha, double* out,
+                                                   Index row, Index block_cols) {
+  constexpr Index kLanes = static_cast<Index>(sizeof(V) / sizeof(double));
+  for (; row + 8 * kLanes <= a.rows; row += 8 * kLanes) colmajor_rows<V, 8>(a, x, alpha, out, row, block_cols);
+  if (row + 4 * kLanes <= a.rows) {
+    colmajor_rows<V, 4>(a, x, alpha, out, row, block_cols);
+    row += 4 * kLanes;
+  }
+  if (row + 3 * kLanes <= a.rows) {
+    colmajor_rows<V, 3>(a, x, alpha, out, row, block_cols);
+    row += 3 * kLanes;
+  }
+  if (row + 2 * kLanes <= a.rows) {
+    colmajor_rows<V, 2>(a, x, alpha, out, row, block_cols);
+    row += 2 * kLanes;
+  }
+  if (row + kLanes <= a.rows) {
+    colmajor_rows<V, 1>(a, x, alpha, out, row, block_cols);
+    row += kLanes;
+  }
+  return row;
+}
+
+// The last row of an odd count as Eigen's scalar loop: c += a_ij x_j from 0, then out_i += α c.
+[[gnu::always_inline]] inline void colmajor_last_row(const ColMajorView& a, const double* x, double alpha, double* out,
+                                                     Index row, Index block_cols) {
+  for (Index j2 = 0; j2 < a.cols; j2 += block_cols) {
+    const Index jend = std::min(j2 + block_cols, a.cols);
+    double c = 0.0;
+    for (Index j = j2; j < jend; ++j) c += a.data[row + j * a.stride] * x[j];
+    out[row] += alpha * c;
+  }
+}
+
+// Eigen's own product on the same matrix (a dot product where it has one row).
+void colmajor_times_eigen(const ColMajorView& a, const double* x, double alpha, double* out) {
+  const Eigen::Map<const Matrix, 0, Eigen::OuterStride<>> m(a.data, a.rows, a.cols, Eigen::OuterStride<>(a.stride));
+  const Eigen::Map<const Vector> v(x, a.cols);
+  Eigen::Map<Vector> o(out, a.rows);
+  if (alpha == 1.0) {
+    o.noalias() += m * v;
+  } else if (alpha == -1.0) {
+    o.noalias() -= m * v;
+  } else {
+    o.noalias() += alpha * (m * v);
+  }
+}
+
+}  // namespace
+
+// Eigen's own steps: 16 rows (8 pairs) at a time, then 8, 6, 4 or 2, then the odd row.
+void colmajor_times_sse2(const ColMajorView& a, const double* x, double alpha, double* out) {
+  const Index block_cols = colmajor_block_cols(a);
+  const Index row = colmajor_steps<Pair>(a, x, alpha, out, 0, block_cols);
+  if (row < a.rows) colmajor_last_row(a, x, alpha, out, row, block_cols);
+}
+
+#ifdef CROWDWALK_LEXLS_AVX
+// The same steps by quads (32 rows at a time, then 16, 12, 8 or 4), then a pair and the odd row
+// (compiled here with AVX's encoding).
+[[gnu::target("avx")]] void colmajor_times_avx(const ColMajorView& a, const double* x, double alpha, double* out) {
+  const Index block_cols = colmajor_block_cols(a);
+  Index row = colmajor_steps<Quad>(a, x, alpha, out, 0, block_cols);
+  if (row + 2 <= a.rows) {
+    colmajor_rows<Pair, 1>(a, x, alpha, out, row, block_cols);
+    row += 2;
+  }
+  if (row < a.rows) colmajor_last_row(a, x, alpha, out, row, block_cols);
+}
+#else
+void colmajor_times_avx(const ColMajorView& a, const double* x, double alpha, double* out) { colmajor_times_sse2(a, x, alpha, out); }
+#endif
+
+void colmajor_times(const ColMajorView& a, const double* x, double alpha, double* out) {
+  if (!kUnfusedMultiplyAdd || a.rows == 1) {
+    colmajor_times_eigen(a, x, alpha, out);
+  } else if (cpu_has_avx()) {
+    colmajor_times_avx(a, x, alpha, out);
+  } else {
+    colmajor_times_sse2(a, x, alpha, out);
+  }
+}
+
+void colmajor_times_assign(const ColMajorView& a, const double* x, double* out) {
+  std::fill(out, out + a.rows, 0.0);
+  colmajor_times(a, x, 1.0, out);
 }
 
 }  // namespace crowdwalk::lexls::detail

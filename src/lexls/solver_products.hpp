@@ -131,6 +131,32 @@ inline double row_norm(const double* e, const NormShape& shape) {
   return std::sqrt(sum);
 }
 
+// A column-major matrix for colmajor_times: rows × cols, entry (i, j) at data[i + j · stride]
+// (Q̂₁ = Q's top-left n × k block; Aᵀ of rows of the row-major A: its columns are A's rows).
+struct ColMajorView {
+  const double* data = nullptr;
+  Index rows = 0, cols = 0, stride = 0;
+};
+
+// out[0, a.rows) += α A x (x: a.cols entries), bitwise Eigen's column-major matrix-vector
+// product (general_matrix_vector_product<ColMajor>::run, the kernel of `out.noalias() += A * x`
+// with α = 1 and of `-=` with α = −1): over each block of columns (all of them below 128, else
+// blocks of 16, or of 4 for a column stride of 4000 doubles or more), entry i is one accumulator
+// c_i from +0, c_i = a_ij x_j + c_i for j in order, then out_i = c_i α + out_i; nothing when
+// a.cols = 0. Eigen's SSE2 kernel takes 16 rows a step in 8 packets, then 8, 6, 4, 2, then the
+// odd row by scalars; every entry gets the same operations whatever the step, so the rows here go
+// four a SIMD value (AVX, where cpu_has_avx(): colmajor_times_avx), else two (SSE2:
+// colmajor_times_sse2), each lane the scalar multiplication then addition (nothing fused). Eigen's
+// own product where its order is not this one: a.rows = 1 (a dot product) or where products and
+// sums may be fused (!kUnfusedMultiplyAdd). The matrix and x finite or not, the same bits.
+void colmajor_times(const ColMajorView& a, const double* x, double alpha, double* out);
+// out[0, a.rows) = A x: bitwise `out.noalias() = A * x` (Eigen zeroes out, then adds 1 × A x).
+void colmajor_times_assign(const ColMajorView& a, const double* x, double* out);
+// The two instances of colmajor_times's kernel (a.rows ≥ 2, kUnfusedMultiplyAdd), for the tests:
+// the AVX one only where cpu_has_avx().
+void colmajor_times_sse2(const ColMajorView& a, const double* x, double alpha, double* out);
+void colmajor_times_avx(const ColMajorView& a, const double* x, double alpha, double* out);
+
 // out[0, n) = A[begin, begin + count)ᵀ v (v: count entries), bitwise Eigen's
 // `out.head(n).noalias() = A.middleRows(begin, count).transpose() * Map(v, count)`, from the rows'
 // gathered nonzeros: a scatter, row by row, of each nonzero's product into its column's entry.

@@ -15,6 +15,7 @@
 #include "crowdwalk/core/random.hpp"
 #include "crowdwalk/lexls/hierarchy.hpp"
 #include "solver_products.hpp"
+#include "solver_simd.hpp"
 
 namespace crowdwalk::lexls {
 namespace {
@@ -359,6 +360,128 @@ TEST(LexlsSolverProducts, RowNormIsEigensNormBitForBit) {
     }
   }
   EXPECT_GT(order_sensitive, 200);
+}
+
+// colmajor_times against Eigen's own column-major product of the same block (the kernel of
+// `out.noalias() = A * x`, `+=`, `-=` and `+= α (A x)`), bit for bit: every size from 1 to 130 rows
+// (every remainder of the 16-, 4- and 2-row steps) and 0 to 130 columns (from 128 on, Eigen sums
+// blocks of 16 columns apart), A a block of a larger matrix (a stride past its rows), planted
+// zeros and −0s in A, x and out (a −0 where the sum is ±0 shows how the accumulators start and
+// how c α is added), magnitudes 2^-30..2^30 so that any other order of the sums shows. `kernel`:
+// the SSE2 instance, the AVX one, or colmajor_times's dispatch (which also takes one row: Eigen's
+// dot product).
+enum class Kernel { kSse2, kAvx, kDispatch };
+
+double planted(Random& rng) {
+  const double u = rng.uniform();
+  return u < 0.12 ? 0.0 : (u < 0.24 ? -0.0 : spread(rng));
+}
+
+// Planted values drawn once: A is a block of `big` (its stride past the block's rows), x and
+// out's start segments of `pool` at random offsets.
+struct ColMajorPool {
+  Matrix big;
+  Vector pool;
+  ColMajorPool(Random& rng, Index stride, Index cols) : big(stride, cols), pool(4096) {
+    for (Index j = 0; j < cols; ++j)
+      for (Index i = 0; i < stride; ++i) big(i, j) = planted(rng);
+    for (Index i = 0; i < pool.size(); ++i) pool[i] = planted(rng);
+  }
+};
+
+// Returns the entries whose sum over the columns in reverse order differs from Eigen's (the
+// order is tested there), −1 at the first entry not bitwise Eigen's.
+Index check_colmajor_times(Kernel kernel, Random& rng, const ColMajorPool& p, Index rows, Index cols, int mode) {
+  const Index top = static_cast<Index>(rng.uniform(0.0, static_cast<double>(p.big.rows() - rows)));
+  const auto a = p.big.block(top, 0, rows, cols);
+  const auto segment = [&](Index size) {
+    return p.pool.segment(static_cast<Index>(rng.uniform(0.0, static_cast<double>(p.pool.size() - size))), size);
+  };
+  const Vector x = segment(cols), start = segment(rows);
+  constexpr double kAlpha = 0.75;
+  Vector expected = start;
+  if (mode == 0) expected.noalias() = a * x;
+  if (mode == 1) expected.noalias() += a * x;
+  if (mode == 2) expected.noalias() -= a * x;
+  if (mode == 3) expected.noalias() += kAlpha * (a * x);
+  const double alpha = mode == 2 ? -1.0 : (mode == 3 ? kAlpha : 1.0);
+  const detail::ColMajorView view{a.data(), rows, cols, p.big.outerStride()};
+  Vector got = start;
+  if (mode == 0) {
+    EXPECT_EQ(kernel, Kernel::kDispatch);
+    detail::colmajor_times_assign(view, x.data(), got.data());
+  } else if (kernel == Kernel::kSse2) {
+    detail::colmajor_times_sse2(view, x.data(), alpha, got.data());
+  } else if (kernel == Kernel::kAvx) {
+    detail::colmajor_times_avx(view, x.data(), alpha, got.data());
+  } else {
+    detail::colmajor_times(view, x.data(), alpha, got.data());
+  }
+  Index order_sensitive = 0;
+  for (Index i = 0; i < rows; ++i) {
+    EXPECT_TRUE(same_bits(expected[i], got[i])) << rows << " × " << cols << " (stride " << p.big.outerStride()
+                                                << "), mode " << mode << ", entry " << i << ": " << expected[i]
+                                                << " vs " << got[i];
+    if (!same_bits(expected[i], got[i])) return -1;
+    if (mode != 1) continue;
+    double reversed = 0.0;
+    for (Index j = cols - 1; j >= 0; --j) reversed += a(i, j) * x[j];
+    order_sensitive += same_bits(start[i] + reversed, expected[i]) ? 0 : 1;
+  }
+  return order_sensitive;
+}
+
+void check_colmajor_times_sizes(Kernel kernel) {
+  Random rng(kernel == Kernel::kAvx ? 20261224 : 20261225);
+  const ColMajorPool p(rng, 140, 130);
+  Index order_sensitive = 0;
+  for (Index rows = kernel == Kernel::kDispatch ? 1 : 2; rows <= 130; ++rows) {
+    for (Index cols = 0; cols <= 130; ++cols) {
+      const int mode = kernel == Kernel::kDispatch ? static_cast<int>((rows + cols) % 4) : 1 + static_cast<int>((rows + cols) % 3);
+      const Index got = check_colmajor_times(kernel, rng, p, rows, cols, mode);
+      ASSERT_GE(got, 0);
+      order_sensitive += got;
+    }
+  }
+  // A column stride of 4000 doubles or more: Eigen's blocks of 4 columns from 128 on.
+  const ColMajorPool wide(rng, 4001, 200);
+  for (const Index cols : {127, 128, 130, 200})
+    for (const int mode : {1, 2}) ASSERT_GE(check_colmajor_times(kernel, rng, wide, 37, cols, mode), 0);
+  EXPECT_GT(order_sensitive, 10000);
+}
+
+TEST(LexlsSolverProducts, ColMajorTimesIsEigensProductBitForBit) {
+  check_colmajor_times_sizes(Kernel::kSse2);
+  check_colmajor_times_sizes(Kernel::kDispatch);
+}
+
+TEST(LexlsSolverProducts, AvxColMajorTimesIsEigensProductBitForBit) {
+  if (!detail::cpu_has_avx()) GTEST_SKIP() << "this CPU has no AVX: colmajor_times uses SSE2 only";
+  check_colmajor_times_sizes(Kernel::kAvx);
+}
+
+// transpose_times_gathered where it takes the dense product (nothing gathered): Aᵀ of rows of the
+// row-major A as colmajor_times's matrix, bitwise Eigen's `A.middleRows(begin, count).transpose() * v`.
+TEST(LexlsSolverProducts, TransposeTimesDenseIsEigensProductBitForBit) {
+  Random rng(20261226);
+  for (const Index n : {1, 2, 3, 5, 16, 17, 40, 41}) {
+    for (const Index m : {1, 2, 7, 40, 130}) {
+      Fixture f(rng, n, m);
+      for (Index i = 0; i < m; ++i) f.ws.simple_var[static_cast<std::size_t>(i)] = -1;
+      Vector v(m);
+      for (Index i = 0; i < m; ++i) v[i] = planted(rng);
+      for (Index begin = 0; begin <= m; begin += 1 + begin / 2) {
+        for (Index count = 0; begin + count <= m; count += 1 + count / 3) {
+          const Vector expected = f.h.A.middleRows(begin, count).transpose() * v.segment(begin, count);
+          Vector got = Vector::Constant(f.ws.cap_n, std::nan(""));
+          detail::transpose_times_gathered(f.ws, begin, count, detail::GatheredRows{}, v.data() + begin, got);
+          for (Index j = 0; j < n; ++j)
+            ASSERT_TRUE(same_bits(expected[j], got[j])) << "n " << n << ", rows [" << begin << ", " << begin + count
+                                                        << "), entry " << j << ": " << expected[j] << " vs " << got[j];
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
