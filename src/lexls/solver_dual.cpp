@@ -10,9 +10,6 @@
 namespace crowdwalk::lexls::detail {
 namespace {
 
-// Q̂₁ = Q(0:n, 0:k), the basis of the active rows' normals in ũ-space, for colmajor_times.
-ColMajorView q_hat_1(const Workspace& ws) { return ColMajorView{ws.Q.data(), ws.n, ws.k, ws.Q.outerStride()}; }
-
 // In-place Cholesky factorization G = L Lᵀ of the lower triangle of g (size × size), left
 // looking by columns (contiguous axpys; zero entries of L skipped, which matters for the
 // banded Gram matrices of a controller's tracking rows). Eigen's LLT runs its blocked variant
@@ -637,7 +634,7 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
   } else {
     w1.noalias() = q1.transpose() * u;
   }
-  const ColMajorView q1_view = q_hat_1(ws);
+  const ColMajorView q1_view = q_view(ws, 0, ws.k);
   colmajor_times(q1_view, w1.data(), -1.0, u.data());  // u −= Q̂₁ w₁
   split.free_norm = u.norm();
   if (split.free_norm < kReorthogonalize * split.norm) {
@@ -798,7 +795,7 @@ void DualPath::dual_multipliers() {
 // not changed since).
 void DualPath::dual_point_x() {
   dual_u.head(ws.n) = dual_uc.head(ws.n);
-  colmajor_times(q_hat_1(ws), ws.mu.data(), 1.0, dual_u.data());  // ũ_c + Q̂₁ d
+  colmajor_times(q_view(ws, 0, ws.k), ws.mu.data(), 1.0, dual_u.data());  // ũ_c + Q̂₁ d
   to_x(dual_u.head(ws.n), ws.x.head(ws.n));
   point_computed = true;
 }
@@ -904,7 +901,7 @@ bool DualPath::dual_refine(Index top_end) {
     to_u(ws.g.head(ws.n), dual_u.head(ws.n));
     ws.z.head(ws.k).noalias() = q1.transpose() * dual_u.head(ws.n);
     ws.mu.head(ws.k) -= ws.z.head(ws.k);
-    colmajor_times(q_hat_1(ws), ws.mu.data(), 1.0, dual_u.data());  // ρ + Q̂₁ (T⁻ᵀ r₂ − Q̂₁ᵀ ρ)
+    colmajor_times(q_view(ws, 0, ws.k), ws.mu.data(), 1.0, dual_u.data());  // ρ + Q̂₁ (T⁻ᵀ r₂ − Q̂₁ᵀ ρ)
     to_x(dual_u.head(ws.n), ws.dx.head(ws.n));
     ws.x.head(ws.n) += ws.dx.head(ws.n);
     if (!ws.x.head(ws.n).allFinite()) return false;

@@ -173,7 +173,7 @@ Status LevelSolver::iterate(Index begin, Index end, bool least_norm) {
       if (ws.q_identity) {
         ws.dx.head(ws.n) = ws.z.head(ws.n);
       } else {
-        ws.dx.head(ws.n).noalias() = ws.Q.block(0, ws.k, ws.n, rr) * ws.z.head(rr);
+        colmajor_times_assign(q_view(ws, ws.k, rr), ws.z.data(), ws.dx.data());  // Δx = Z z
       }
       dx_norm = ws.dx.head(ws.n).norm();
       if (!std::isfinite(dx_norm)) return Status::kNumericalFailure;
@@ -626,7 +626,7 @@ bool LevelSolver::vertex_passive_set(Index guard) {
       return true;
     }
     ws.z.head(rr).noalias() = ws.Q.block(0, ws.k, ws.n, rr).transpose() * ws.g.head(ws.n);
-    ws.dx.head(ws.n).noalias() = ws.Q.block(0, ws.k, ws.n, rr) * ws.z.head(rr);
+    colmajor_times_assign(q_view(ws, ws.k, rr), ws.z.data(), ws.dx.data());  // ρ = Z (Zᵀ g)
     const double rho_norm = ws.dx.head(ws.n).norm();
     if (!(rho_norm > 0.0)) return true;
     // Outer step: the row at its bound whose signed normal ρ leans on most (per unit norm),

@@ -138,6 +138,12 @@ struct ColMajorView {
   Index rows = 0, cols = 0, stride = 0;
 };
 
+// Columns [first, first + count) of Q's top n rows (the dual path's Q̂₁ = q_view(ws, 0, k),
+// the level method's Z = q_view(ws, k, r)).
+inline ColMajorView q_view(const Workspace& ws, Index first, Index count) {
+  return ColMajorView{ws.Q.data() + first * ws.Q.outerStride(), ws.n, count, ws.Q.outerStride()};
+}
+
 // out[0, a.rows) += α A x (x: a.cols entries), bitwise Eigen's column-major matrix-vector
 // product (general_matrix_vector_product<ColMajor>::run, the kernel of `out.noalias() += A * x`
 // with α = 1 and of `-=` with α = −1): over each block of columns (all of them below 128, else
