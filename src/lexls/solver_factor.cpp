@@ -74,14 +74,7 @@ bool r_remove_row(Workspace& ws, Index i) {
     ws.g[c] = b / norm;
     alpha = scale * norm;
   }
-  for (Index j = 0; j < rr; ++j) {
-    double xx = 0.0;
-    for (Index c = j; c >= 0; --c) {
-      const double t = ws.mu[c] * xx + ws.g[c] * ws.R(c, j);
-      ws.R(c, j) = ws.mu[c] * ws.R(c, j) - ws.g[c] * xx;
-      xx = t;
-    }
-  }
+  downdate_columns(ws.R.data(), ws.R.outerStride(), ws.mu.data(), ws.g.data(), rr);
   ++ws.info.factorization_updates;
   ws.d_stale = true;
   return true;
@@ -195,6 +188,65 @@ void fold_into(double* r, Index ld, double* u, Index size, double* d, double rhs
 }
 
 }  // namespace
+
+// The downdate's rotations (r_remove_row) applied to R's columns: column j, from 0 in the
+// carried entry x, by the rotations c = j … 0 in that order, (x, R(c, j)) → (μ_c x + γ_c R(c, j),
+// μ_c R(c, j) − γ_c x). Columns are independent of one another, and each is a chain through x: so
+// the kernel takes kDowndateColumns columns at once, each first alone down to the group's first
+// column j0 (its own triangle), then the group together, rotation c = j0 − 1 … 0 applied to the
+// row of entries R(c, group) and the group's x held in registers (four independent chains
+// instead of one: the latency of a rotation is spread over four columns). Every entry takes the
+// same operations in the same order as column by column: the same bits (LexlsSolverFactor).
+namespace {
+
+constexpr Index kDowndatePairs = 2;                     // pairs of columns a group of downdate_columns holds
+constexpr Index kDowndateColumns = 2 * kDowndatePairs;  // columns of R a group holds
+
+// Column j of r (column-major, leading dimension ld) by the rotations c = j … stop, x carried.
+double downdate_column(double* r, Index ld, const double* cosines, const double* sines, Index j, Index stop) {
+  double x = 0.0;
+  double* col = r + j * ld;
+  for (Index c = j; c >= stop; --c) {
+    const double t = cosines[c] * x + sines[c] * col[c];
+    col[c] = cosines[c] * col[c] - sines[c] * x;
+    x = t;
+  }
+  return x;
+}
+
+// Columns [j0, j0 + 2 Pairs) of r: each by its own triangle's rotations j … j0, then together by
+// the rotations j0 − 1 … 0.
+template <Index Pairs>
+void downdate_group(double* r, Index ld, const double* cosines, const double* sines, Index j0) {
+  Pair x[Pairs];
+  for (Index p = 0; p < Pairs; ++p) {
+    const double x0 = downdate_column(r, ld, cosines, sines, j0 + 2 * p, j0);
+    const double x1 = downdate_column(r, ld, cosines, sines, j0 + 2 * p + 1, j0);
+    x[p] = Pair{x0, x1};
+  }
+  for (Index c = j0 - 1; c >= 0; --c) {
+    const Pair mu = {cosines[c], cosines[c]}, gamma = {sines[c], sines[c]};
+    for (Index p = 0; p < Pairs; ++p) {
+      double* e0 = r + c + (j0 + 2 * p) * ld;
+      double* e1 = e0 + ld;
+      const Pair e = {*e0, *e1};
+      const Pair t = mu * x[p] + gamma * e;
+      const Pair rotated = mu * e - gamma * x[p];
+      *e0 = rotated[0];
+      *e1 = rotated[1];
+      x[p] = t;
+    }
+  }
+}
+
+}  // namespace
+
+void downdate_columns(double* r, Index ld, const double* cosines, const double* sines, Index size) {
+  Index j = 0;
+  for (; j + kDowndateColumns <= size; j += kDowndateColumns) downdate_group<kDowndatePairs>(r, ld, cosines, sines, j);
+  for (; j + 2 <= size; j += 2) downdate_group<1>(r, ld, cosines, sines, j);
+  if (j < size) downdate_column(r, ld, cosines, sines, j, 0);
+}
 
 // R = εI, d = 0, then each row [M(j, 0:cols) | M(j, cols)] folded in by Givens rotations
 // (zero entries cost nothing), on R's rows held contiguous in r_rows; then R = r_rows.

@@ -10,6 +10,10 @@ namespace crowdwalk::lexls::detail {
 
 bool r_append_last_column(Workspace& ws, Index rr);
 bool r_remove_row(Workspace& ws, Index i);
+// The LINPACK downdate's rotations (cosines μ, sines γ) applied to the size × size upper triangle
+// of r (column-major, leading dimension ld): column j by rotations j … 0, the bits of the
+// column-by-column loop (solver_factor.cpp).
+void downdate_columns(double* r, Index ld, const double* cosines, const double* sines, Index size);
 void recompute_d(Workspace& ws);
 void rebuild_r(Workspace& ws, Index begin, Index end);
 void fold_rows_into_r(Workspace& ws, Index rows, Index cols);

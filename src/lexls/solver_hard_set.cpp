@@ -1,8 +1,6 @@
 // The hard set (doc/solver.md, "Factorization updates"): rows joining and leaving Y, T.
 #include "solver_hard_set.hpp"
 
-#include <cstring>
-
 #include "solver_factor.hpp"
 #include "solver_products.hpp"
 
@@ -31,18 +29,8 @@ void project_row(Workspace& ws, Index i) {
 // store an entry and rotation instead of two each). Q is the same bit for bit.
 namespace {
 
-// Two entries of a column of Q as one SIMD value (GCC/Clang vector extension: each lane is the
-// scalar IEEE operation, so the lanes round as the scalar code does).
-using Pair = double __attribute__((vector_size(16)));
 constexpr Index kChainPairs = 4;                 // pairs of rows a block of rotate_q_chain holds
 constexpr Index kChainRows = 2 * kChainPairs;    // rows of Q a block holds in registers
-
-inline Pair load_pair(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
 
 // Rows [row0, row0 + 2 Pairs) of Q through the chain's rotations, in order. Bottom up (hard_add),
 // rotation t leaves column a_t + 1 final and a_t's new entries in `carry`, the next rotation's

@@ -68,6 +68,17 @@ struct Givens {
   }
 };
 
+// Two doubles as one SIMD value (GCC/Clang vector extension: each lane is the scalar IEEE
+// operation, so the lanes round as the scalar code does), for the rotations applied a block of
+// entries at a time (rotate_q_chain in solver_hard_set, downdate_columns in solver_factor).
+using Pair = double __attribute__((vector_size(16)));
+inline Pair load_pair(const double* p) {
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
+
 // One rotation of a hard-set update: Q's columns (a, a + 1) by gv (solver_hard_set's rotate_q_chain).
 struct QRotation {
   Index a = 0;

@@ -5,6 +5,8 @@
 // "Factorization updates"). gram_leading_blocks_reject (cholesky_r's rejection from the leading
 // diagonal blocks' Gram matrix alone) must see those blocks bit for bit as the whole rank update
 // and the whole factorization compute them, and so reject only where the whole attempt rejects.
+// downdate_columns (r_remove_row's rotations, four columns at once) must give R bit for bit as the
+// rotations applied column by column.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
@@ -184,6 +186,62 @@ TEST(LexlsSolverFactor, LeadingBlocksRejectOnlyWhereTheWholeAttemptRejects) {
   // Both outcomes of the early test are exercised.
   EXPECT_GT(early, 50);
   EXPECT_GT(passed_on, 50);
+}
+
+// Magnitudes spread over 2^±12, so that a change of the order of operations shows in the bits.
+double spread(Random& rng) { return rng.normal() * std::ldexp(1.0, static_cast<int>(rng.uniform(-12.0, 12.0))); }
+
+// An upper triangle with some zeros above the diagonal (+0 and −0), below it and beyond it
+// garbage the kernel must not touch.
+void random_triangle(Random& rng, Matrix& r, Index size) {
+  for (Index col = 0; col < r.cols(); ++col) {
+    for (Index row = 0; row < r.rows(); ++row) r(row, col) = spread(rng);
+  }
+  for (Index c = 0; c < size; ++c) {
+    r(c, c) = std::abs(r(c, c)) + 1e-3;
+    for (Index col = c + 1; col < size; ++col) {
+      if (rng.uniform() < 0.15) r(c, col) = rng.uniform() < 0.5 ? 0.0 : -0.0;
+    }
+  }
+}
+
+// r_remove_row's rotations (cosines μ, sines γ), column by column: column j from 0 in the carried
+// entry by rotations j … 0 (the arithmetic downdate_columns must keep).
+void downdate_one_column_at_a_time(Matrix& r, const Vector& mu, const Vector& gamma, Index size) {
+  for (Index j = 0; j < size; ++j) {
+    double x = 0.0;
+    for (Index c = j; c >= 0; --c) {
+      const double t = mu[c] * x + gamma[c] * r(c, j);
+      r(c, j) = mu[c] * r(c, j) - gamma[c] * x;
+      x = t;
+    }
+  }
+}
+
+TEST(LexlsSolverFactor, DowndateIsTheColumnByColumnRotationsBitForBit) {
+  Random rng(20261224);
+  for (Index size = 1; size <= 70; ++size) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const Index ld = size + 5;
+      Matrix r(ld, ld);
+      random_triangle(rng, r, size);
+      Vector mu(size), gamma(size);
+      for (Index c = 0; c < size; ++c) {
+        const double angle = rng.uniform(-3.14159, 3.14159);
+        mu[c] = std::abs(std::cos(angle));
+        gamma[c] = rng.uniform() < 0.1 ? 0.0 : std::sin(angle);  // γ = 0: a rotation that changes nothing
+      }
+      Matrix expected = r;
+      downdate_one_column_at_a_time(expected, mu, gamma, size);
+      detail::downdate_columns(r.data(), ld, mu.data(), gamma.data(), size);
+      for (Index col = 0; col < ld; ++col) {
+        for (Index c = 0; c < ld; ++c) {
+          ASSERT_TRUE(same_bits(r(c, col), expected(c, col)))
+              << "size " << size << ": R(" << c << ", " << col << ") " << r(c, col) << " vs " << expected(c, col);
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
