@@ -28,68 +28,107 @@ void project_row(Workspace& ws, Index i) {
 // columns in the chain's order, and each row of Q independently of the others, so every entry
 // takes the same operations in the same order as when each rotation sweeps its two whole
 // columns; the column a rotation shares with the next stays in registers (one load and one
-// store an entry and rotation instead of two each). Q is the same bit for bit.
+// store an entry and rotation instead of two each). Q is the same bit for bit. The entries of a
+// block go through the rotation as SIMD values (GCC/Clang vector extension: each lane is the
+// scalar IEEE operation, rounded as the scalar code rounds), two rows a value with SSE2, four
+// with AVX where the CPU has it (checked at run time): AVX without FMA, so that nothing can be
+// contracted and the lanes are the same multiplications and additions as SSE2's and the scalar
+// Givens::apply's. The same bits either way (LexlsSolverHardSet, both kernels against the
+// rotations one at a time).
 namespace {
 
-// Two entries of a column of Q as one SIMD value (GCC/Clang vector extension: each lane is the
-// scalar IEEE operation, so the lanes round as the scalar code does).
-using Pair = double __attribute__((vector_size(16)));
-constexpr Index kChainPairs = 4;                 // pairs of rows a block of rotate_q_chain holds
-constexpr Index kChainRows = 2 * kChainPairs;    // rows of Q a block holds in registers
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define CROWDWALK_Q_CHAIN_AVX 1
+// The CPU (and its operating system) runs AVX: read once, at the library's load (a solve from
+// another static initializer that ran first would find it false and use SSE2: the same bits).
+const bool kCpuHasAvx = [] {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx") != 0;
+}();
+#endif
 
-inline Pair load_pair(const double* p) {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store_pair(double* p, Pair v) { std::memcpy(p, &v, sizeof v); }
-
-// Rows [row0, row0 + 2 Pairs) of Q through the chain's rotations, in order. Bottom up (hard_add),
-// rotation t leaves column a_t + 1 final and a_t's new entries in `carry`, the next rotation's
-// second column (unless rotations were skipped between them: then carry is stored and the next
-// second column loaded); top down (hard_remove), it leaves a_t final and carries a_t + 1.
-template <Index Pairs, bool BottomUp>
-void rotate_q_rows(double* q, Index ld, const QRotation* chain, Index count, Index row0) {
-  Pair carry[Pairs];
+// Rows [row0, row0 + Vectors · lanes) of Q through the chain's rotations, in order, V a vector of
+// `lanes` doubles (entries of one column of Q). Bottom up (hard_add), rotation t leaves column
+// a_t + 1 final and a_t's new entries in `carry`, the next rotation's second column (unless
+// rotations were skipped between them: then carry is stored and the next second column loaded);
+// top down (hard_remove), it leaves a_t final and carries a_t + 1. Inlined into each kernel below,
+// so that it is compiled for the kernel's instruction set.
+template <typename V, Index Vectors, bool BottomUp>
+[[gnu::always_inline]] inline void rotate_q_rows(double* q, Index ld, const QRotation* chain, Index count, Index row0) {
+  constexpr Index kLanes = static_cast<Index>(sizeof(V) / sizeof(double));
+  // Unaligned loads and stores of one V (through a local, so that carry stays in registers).
+  const auto load = [](const double* p, V& out) {
+    V v;
+    std::memcpy(&v, p, sizeof v);
+    out = v;
+  };
+  const auto store = [](double* p, const V& in) {
+    const V v = in;
+    std::memcpy(p, &v, sizeof v);
+  };
+  V carry[Vectors];
   Index carry_col = BottomUp ? chain[0].a + 1 : chain[0].a;
-  for (Index r = 0; r < Pairs; ++r) carry[r] = load_pair(q + carry_col * ld + row0 + 2 * r);
+  for (Index r = 0; r < Vectors; ++r) load(q + carry_col * ld + row0 + kLanes * r, carry[r]);
   for (Index t = 0; t < count; ++t) {
     const Index a = chain[t].a;
-    const double cs = chain[t].gv.c, sn = chain[t].gv.s;
-    const Pair c = {cs, cs}, s = {sn, sn}, minus_s = {-sn, -sn};
+    V c, s, minus_s;  // the rotation's c, s and −s in every lane
+    for (Index l = 0; l < kLanes; ++l) {
+      c[l] = chain[t].gv.c;
+      s[l] = chain[t].gv.s;
+      minus_s[l] = -chain[t].gv.s;
+    }
     double* qa = q + a * ld + row0;
     double* qb = qa + ld;
     if (BottomUp) {
       if (a + 1 != carry_col) {
-        for (Index r = 0; r < Pairs; ++r) store_pair(q + carry_col * ld + row0 + 2 * r, carry[r]);
-        for (Index r = 0; r < Pairs; ++r) carry[r] = load_pair(qb + 2 * r);
+        for (Index r = 0; r < Vectors; ++r) store(q + carry_col * ld + row0 + kLanes * r, carry[r]);
+        for (Index r = 0; r < Vectors; ++r) load(qb + kLanes * r, carry[r]);
       }
-      for (Index r = 0; r < Pairs; ++r) {
-        const Pair u = load_pair(qa + 2 * r), v = carry[r];
-        store_pair(qb + 2 * r, minus_s * u + c * v);
+      for (Index r = 0; r < Vectors; ++r) {
+        V u;
+        load(qa + kLanes * r, u);
+        const V v = carry[r];
+        store(qb + kLanes * r, minus_s * u + c * v);
         carry[r] = c * u + s * v;
       }
       carry_col = a;
     } else {
-      for (Index r = 0; r < Pairs; ++r) {
-        const Pair u = carry[r], v = load_pair(qb + 2 * r);
-        store_pair(qa + 2 * r, c * u + s * v);
+      for (Index r = 0; r < Vectors; ++r) {
+        V v;
+        load(qb + kLanes * r, v);
+        const V u = carry[r];
+        store(qa + kLanes * r, c * u + s * v);
         carry[r] = minus_s * u + c * v;
       }
       carry_col = a + 1;
     }
   }
-  for (Index r = 0; r < Pairs; ++r) store_pair(q + carry_col * ld + row0 + 2 * r, carry[r]);
+  for (Index r = 0; r < Vectors; ++r) store(q + carry_col * ld + row0 + kLanes * r, carry[r]);
 }
 
-// The same for one row (the last of an odd n): Givens::apply's arithmetic, rotation by rotation.
-void rotate_q_row(double* q, Index ld, const QRotation* chain, Index count, Index row) {
-  for (Index t = 0; t < count; ++t) {
-    double& u = q[chain[t].a * ld + row];
-    double& v = q[(chain[t].a + 1) * ld + row];
-    chain[t].gv.apply(u, v);
-  }
+using Pair = double __attribute__((vector_size(16)));  // two rows (SSE2)
+using Quad = double __attribute__((vector_size(32)));  // four rows (AVX)
+
+// Rows [row, n) of Q by pairs: blocks of 8 rows, then of 2, then the last of an odd n as
+// Givens::apply, rotation by rotation.
+template <bool BottomUp>
+void rotate_q_rows_sse2(double* q, Index ld, const QRotation* chain, Index count, Index row, Index n) {
+  for (; row + 8 <= n; row += 8) rotate_q_rows<Pair, 4, BottomUp>(q, ld, chain, count, row);
+  for (; row + 2 <= n; row += 2) rotate_q_rows<Pair, 1, BottomUp>(q, ld, chain, count, row);
+  if (row == n) return;
+  for (Index t = 0; t < count; ++t) chain[t].gv.apply(q[chain[t].a * ld + row], q[(chain[t].a + 1) * ld + row]);
 }
+
+#ifdef CROWDWALK_Q_CHAIN_AVX
+// Rows [0, n − n mod 4) of Q by quads (blocks of 16 rows, then of 4); returns the first row left.
+template <bool BottomUp>
+[[gnu::target("avx")]] Index rotate_q_rows_avx(double* q, Index ld, const QRotation* chain, Index count, Index n) {
+  Index row = 0;
+  for (; row + 16 <= n; row += 16) rotate_q_rows<Quad, 4, BottomUp>(q, ld, chain, count, row);
+  for (; row + 4 <= n; row += 4) rotate_q_rows<Quad, 1, BottomUp>(q, ld, chain, count, row);
+  return row;
+}
+#endif
 
 // Q's columns rotated by ws.q_chain[0, count), in order: each (a, a + 1) as Givens::apply on each
 // row (u, v) → (c u + s v, −s u + c v), bit for bit (see above).
@@ -100,9 +139,10 @@ void rotate_q_chain(Workspace& ws, Index count) {
   const Index ld = ws.Q.outerStride();
   const QRotation* chain = ws.q_chain.data();
   Index row = 0;
-  for (; row + kChainRows <= ws.n; row += kChainRows) rotate_q_rows<kChainPairs, BottomUp>(q, ld, chain, count, row);
-  for (; row + 2 <= ws.n; row += 2) rotate_q_rows<1, BottomUp>(q, ld, chain, count, row);
-  if (row < ws.n) rotate_q_row(q, ld, chain, count, row);
+#ifdef CROWDWALK_Q_CHAIN_AVX
+  if (ws.q_chain_avx && kCpuHasAvx) row = rotate_q_rows_avx<BottomUp>(q, ld, chain, count, ws.n);
+#endif
+  rotate_q_rows_sse2<BottomUp>(q, ld, chain, count, row, ws.n);
 }
 
 }  // namespace
@@ -230,6 +270,14 @@ void hard_remove(Workspace& ws, Index p) {
     ws.Q.col(ws.n - 1).head(ws.n) = ws.house.head(ws.n);
     if (!r_append_last_column(ws, rr)) ws.r_valid = false;
   }
+}
+
+bool q_chain_avx_available() {
+#ifdef CROWDWALK_Q_CHAIN_AVX
+  return kCpuHasAvx;
+#else
+  return false;
+#endif
 }
 
 // Recomputes Q and T from the active rows (bounds rounding drift).

@@ -13,5 +13,8 @@ bool hard_add(Workspace& ws, Index i, bool update_r);
 void hard_remove(Workspace& ws, Index p);
 void refactor_hard(Workspace& ws);
 bool swap_in_equality(Workspace& ws, Index i);
+// True when hard_add and hard_remove rotate Q with the AVX kernel on this CPU (unless
+// ws.q_chain_avx is false); the same bits as the SSE2 kernel.
+bool q_chain_avx_available();
 
 }  // namespace crowdwalk::lexls::detail

@@ -168,6 +168,8 @@ struct Workspace {
   Vector basic_z;                  // (n) exact_step's basic solution, in pivoted order
   std::vector<std::pair<Index, bool>> vertex_rows;  // (m) the vertex test's rows at a bound (row, at its upper one)
   std::vector<QRotation> q_chain;  // (n) the rotations of Q of one hard_add or hard_remove (rotate_q_chain)
+  bool q_chain_avx = true;         // rotate_q_chain uses AVX where the CPU has it (the same bits as
+                                   // its SSE2 kernel; tests set false to check that one)
 
   // ---- A's nonzero packets (solver_products): the SIMD packets of Eigen's products (P consecutive
   // columns from column 0) that hold a nonzero of row i are packet_index[packet_begin[i],

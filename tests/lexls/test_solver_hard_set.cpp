@@ -1,5 +1,5 @@
 // src/lexls/solver_hard_set: hard_add and hard_remove rotate Q by chains of Givens rotations applied
-// row block by row block (rotate_q_chain); Q and T must be bit for bit those of the rotations
+// row block by row block (rotate_q_chain, SSE2 or AVX); Q and T must be bit for bit those of the rotations
 // applied one at a time over Q's two whole columns, Givens::apply on each row (the arithmetic
 // before the chains, and what every answer of the level-by-level method depends on: doc/solver.md,
 // "Factorization updates"). solve_t must be Eigen's triangular solve bit for bit.
@@ -103,13 +103,16 @@ void reference_remove(Matrix& q, Matrix& t, Index n, Index k, Index p) {
   return ::testing::AssertionSuccess();
 }
 
-TEST(LexlsSolverHardSet, UpdatesRotateQAsOneRotationAtATimeBitForBit) {
+// Random joins and leaves on n = 1 … 58 (every block size of both kernels and their remainders),
+// with the SSE2 kernel or, where the CPU has it, the AVX one.
+void check_updates_against_one_rotation_at_a_time(bool avx) {
   Random rng(20261221);
   Index skipped = 0;   // rotations hard_add skipped (w_c = 0): the chain's gaps were exercised
   Index rotated = 0;   // rotations checked
   for (const Index n : {1, 2, 3, 4, 5, 7, 8, 9, 10, 15, 16, 17, 23, 41, 42, 58}) {
     HardSet f(rng, n, 2 * n + 3);
     detail::Workspace& ws = f.ws;
+    ws.q_chain_avx = avx;
     Matrix q = ws.Q;
     Matrix t = ws.T;
     std::vector<Index> inactive;
@@ -140,6 +143,13 @@ TEST(LexlsSolverHardSet, UpdatesRotateQAsOneRotationAtATimeBitForBit) {
   }
   EXPECT_GT(skipped, 20);
   EXPECT_GT(rotated, 5000);
+}
+
+TEST(LexlsSolverHardSet, UpdatesRotateQAsOneRotationAtATimeBitForBit) { check_updates_against_one_rotation_at_a_time(false); }
+
+TEST(LexlsSolverHardSet, AvxUpdatesRotateQAsOneRotationAtATimeBitForBit) {
+  if (!detail::q_chain_avx_available()) GTEST_SKIP() << "this CPU has no AVX: hard_add and hard_remove use SSE2 only";
+  check_updates_against_one_rotation_at_a_time(true);
 }
 
 // solve_t (T x = rhs in place, T the hard set's upper triangle) is Eigen's triangular solve step
