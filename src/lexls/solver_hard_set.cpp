@@ -106,8 +106,7 @@ template <typename V, Index Vectors, bool BottomUp>
   for (Index r = 0; r < Vectors; ++r) store(q + carry_col * ld + row0 + kLanes * r, carry[r]);
 }
 
-using Pair = double __attribute__((vector_size(16)));  // two rows (SSE2)
-using Quad = double __attribute__((vector_size(32)));  // four rows (AVX)
+using Quad = double __attribute__((vector_size(32)));  // four rows (AVX); Pair (SSE2): solver_workspace.hpp
 
 // Rows [row, n) of Q by pairs: blocks of 8 rows, then of 2, then the last of an odd n as
 // Givens::apply, rotation by rotation.
