@@ -5,6 +5,7 @@
 
 #include "solver_factor.hpp"
 #include "solver_products.hpp"
+#include "solver_simd.hpp"
 
 namespace crowdwalk::lexls::detail {
 
@@ -31,21 +32,11 @@ void project_row(Workspace& ws, Index i) {
 // store an entry and rotation instead of two each). Q is the same bit for bit. The entries of a
 // block go through the rotation as SIMD values (GCC/Clang vector extension: each lane is the
 // scalar IEEE operation, rounded as the scalar code rounds), two rows a value with SSE2, four
-// with AVX where the CPU has it (checked at run time): AVX without FMA, so that nothing can be
+// with AVX where the CPU has it (cpu_has_avx, solver_simd.hpp): AVX without FMA, so that nothing can be
 // contracted and the lanes are the same multiplications and additions as SSE2's and the scalar
 // Givens::apply's. The same bits either way (LexlsSolverHardSet, both kernels against the
 // rotations one at a time).
 namespace {
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define CROWDWALK_Q_CHAIN_AVX 1
-// The CPU (and its operating system) runs AVX: read once, at the library's load (a solve from
-// another static initializer that ran first would find it false and use SSE2: the same bits).
-const bool kCpuHasAvx = [] {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx") != 0;
-}();
-#endif
 
 // Rows [row0, row0 + Vectors · lanes) of Q through the chain's rotations, in order, V a vector of
 // `lanes` doubles (entries of one column of Q). Bottom up (hard_add), rotation t leaves column
@@ -106,7 +97,7 @@ template <typename V, Index Vectors, bool BottomUp>
   for (Index r = 0; r < Vectors; ++r) store(q + carry_col * ld + row0 + kLanes * r, carry[r]);
 }
 
-using Quad = double __attribute__((vector_size(32)));  // four rows (AVX); Pair (SSE2): solver_workspace.hpp
+// Quad (four rows, AVX): solver_simd.hpp; Pair (two rows, SSE2): solver_workspace.hpp.
 
 // Rows [row, n) of Q by pairs: blocks of 8 rows, then of 2, then the last of an odd n as
 // Givens::apply, rotation by rotation.
@@ -118,7 +109,7 @@ void rotate_q_rows_sse2(double* q, Index ld, const QRotation* chain, Index count
   for (Index t = 0; t < count; ++t) chain[t].gv.apply(q[chain[t].a * ld + row], q[(chain[t].a + 1) * ld + row]);
 }
 
-#ifdef CROWDWALK_Q_CHAIN_AVX
+#ifdef CROWDWALK_LEXLS_AVX
 // Rows [0, n − n mod 4) of Q by quads (blocks of 16 rows, then of 4); returns the first row left.
 template <bool BottomUp>
 [[gnu::target("avx")]] Index rotate_q_rows_avx(double* q, Index ld, const QRotation* chain, Index count, Index n) {
@@ -138,8 +129,8 @@ void rotate_q_chain(Workspace& ws, Index count) {
   const Index ld = ws.Q.outerStride();
   const QRotation* chain = ws.q_chain.data();
   Index row = 0;
-#ifdef CROWDWALK_Q_CHAIN_AVX
-  if (ws.q_chain_avx && kCpuHasAvx) row = rotate_q_rows_avx<BottomUp>(q, ld, chain, count, ws.n);
+#ifdef CROWDWALK_LEXLS_AVX
+  if (ws.q_chain_avx && cpu_has_avx()) row = rotate_q_rows_avx<BottomUp>(q, ld, chain, count, ws.n);
 #endif
   rotate_q_rows_sse2<BottomUp>(q, ld, chain, count, row, ws.n);
 }
@@ -271,13 +262,7 @@ void hard_remove(Workspace& ws, Index p) {
   }
 }
 
-bool q_chain_avx_available() {
-#ifdef CROWDWALK_Q_CHAIN_AVX
-  return kCpuHasAvx;
-#else
-  return false;
-#endif
-}
+bool q_chain_avx_available() { return cpu_has_avx(); }
 
 // Recomputes Q and T from the active rows (bounds rounding drift).
 void refactor_hard(Workspace& ws) {

@@ -337,8 +337,7 @@ template <typename V, Index Vectors>
   }
 }
 
-using Pair = double __attribute__((vector_size(16)));  // two rows (SSE2)
-using Quad = double __attribute__((vector_size(32)));  // four rows (AVX)
+// Pair (two rows, SSE2): solver_workspace.hpp; Quad (four rows, AVX): solver_simd.hpp.
 
 // Rows from `row` by V's, in Eigen's steps: blocks of 8 V's while they fit, then at most one
 // block of 4, then of 3, 2 and 1 (fewer than lanes rows left); returns the first row left.
