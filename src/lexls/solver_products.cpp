@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <cstring>
+
+#include "solver_simd.hpp"
 
 namespace crowdwalk::lexls::detail {
 
@@ -187,7 +190,92 @@ void rows_times(Workspace& ws, Index count, const Vector& v, Vector& out) {
   if (paired < count) out[paired] = eigen_row(ws.h->A.row(paired).data(), v.data(), n);
 }
 
-void q_transpose_times_row(Workspace& ws, Index i, Vector& out) {
+namespace {
+
+#ifdef CROWDWALK_LEXLS_AVX
+// The Quad (lo, hi): lo in lanes 0 and 1, hi in lanes 2 and 3.
+[[gnu::target("avx"), gnu::always_inline]] inline Quad halves(Pair lo, Pair hi) {
+  return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+}
+
+// packet_dot of 4 · Groups columns of Q (and 2 more where Two), from column c, each n entries
+// from q + column · ld, with a over a's packets [first, last), two columns a Quad: its low half
+// holds one column's SSE2 accumulator, its high half another's ((c, c + 2) and (c + 1, c + 3) of
+// each 4; the 2 more as one Quad), each lane the scalar IEEE product of Q's entry and a's, then
+// its sum with the lane (Eigen's SSE2 pmadd, unfused); then each half's lanes summed, lane 0 +
+// lane 1, as predux (a horizontal add of the (c, c + 2) and (c + 1, c + 3) Quads gives columns
+// c … c + 3 in order), the column past the last packet, if any, added, and the 0 + of
+// packet_dot. AVX has no FMA: packet_dot's bits.
+template <Index Groups, bool Two>
+[[gnu::target("avx"), gnu::always_inline]] inline void q_columns_dot_avx(const double* q, Index ld, const double* a,
+                                                                       const std::int32_t* first,
+                                                                       const std::int32_t* last, Index n, Index c,
+                                                                       double* out) {
+  constexpr Index kSize = Groups > 0 ? Groups : 1;
+  const Index c2 = c + 4 * Groups;  // the first of the 2 more columns
+  Quad even[kSize], odd[kSize];     // columns (c + 4g, c + 4g + 2), (c + 4g + 1, c + 4g + 3)
+  Quad two{};                       // columns (c2, c2 + 1); +0 in every lane, as the others
+  for (Index g = 0; g < Groups; ++g) even[g] = odd[g] = Quad{};
+  for (const std::int32_t* p = first; p != last; ++p) {
+    const Index j = static_cast<Index>(*p) * kPacket;
+    const Pair ap = load_pair(a + j);
+    const Quad b = halves(ap, ap);  // a's packet in both halves
+    for (Index g = 0; g < Groups; ++g) {
+      const double* col = q + (c + 4 * g) * ld + j;
+      even[g] = halves(load_pair(col), load_pair(col + 2 * ld)) * b + even[g];
+      odd[g] = halves(load_pair(col + ld), load_pair(col + 3 * ld)) * b + odd[g];
+    }
+    if constexpr (Two) {
+      const double* col = q + c2 * ld + j;
+      two = halves(load_pair(col), load_pair(col + ld)) * b + two;
+    }
+  }
+  Quad sum[kSize];  // columns c + 4g … c + 4g + 3
+  for (Index g = 0; g < Groups; ++g) {
+    sum[g] = __builtin_shufflevector(even[g], odd[g], 0, 4, 2, 6) + __builtin_shufflevector(even[g], odd[g], 1, 5, 3, 7);
+  }
+  Pair sum2 = __builtin_shufflevector(two, two, 0, 2) + __builtin_shufflevector(two, two, 1, 3);  // c2, c2 + 1
+  if (n % kPacket != 0) {  // the one column past the last packet (kPacket = 2)
+    const Index j = n - 1;
+    const Quad aj{a[j], a[j], a[j], a[j]};
+    for (Index g = 0; g < Groups; ++g) {
+      const double* e = q + (c + 4 * g) * ld + j;
+      sum[g] += Quad{e[0], e[ld], e[2 * ld], e[3 * ld]} * aj;
+    }
+    if constexpr (Two) sum2 += Pair{q[c2 * ld + j], q[(c2 + 1) * ld + j]} * Pair{a[j], a[j]};
+  }
+  for (Index g = 0; g < Groups; ++g) {
+    const Quad w = Quad{} + sum[g];
+    std::memcpy(out + c + 4 * g, &w, sizeof w);
+  }
+  if constexpr (Two) store_pair(out + c2, Pair{} + sum2);
+}
+
+// Columns [0, paired) of q_transpose_times_row (paired even) by q_columns_dot_avx: 16 columns a
+// step, then the 2 to 14 left in one step.
+[[gnu::target("avx")]] void q_transpose_times_row_avx(const double* q, Index ld, const double* a,
+                                                     const std::int32_t* first, const std::int32_t* last, Index n,
+                                                     Index paired, double* out) {
+  Index c = 0;
+  for (; c + 16 <= paired; c += 16) q_columns_dot_avx<4, false>(q, ld, a, first, last, n, c, out);
+  switch ((paired - c) / 2) {
+    case 7: q_columns_dot_avx<3, true>(q, ld, a, first, last, n, c, out); break;
+    case 6: q_columns_dot_avx<3, false>(q, ld, a, first, last, n, c, out); break;
+    case 5: q_columns_dot_avx<2, true>(q, ld, a, first, last, n, c, out); break;
+    case 4: q_columns_dot_avx<2, false>(q, ld, a, first, last, n, c, out); break;
+    case 3: q_columns_dot_avx<1, true>(q, ld, a, first, last, n, c, out); break;
+    case 2: q_columns_dot_avx<1, false>(q, ld, a, first, last, n, c, out); break;
+    case 1: q_columns_dot_avx<0, true>(q, ld, a, first, last, n, c, out); break;
+    default: break;
+  }
+}
+#endif
+
+}  // namespace
+
+void q_transpose_times_row(Workspace& ws, Index i, Vector& out) { q_transpose_times_row(ws, i, out, true); }
+
+void q_transpose_times_row(Workspace& ws, Index i, Vector& out, bool avx) {
   const Index n = ws.n;
   if (n < 2) {
     out.head(n).noalias() = ws.Q.topLeftCorner(n, n).transpose() * ws.h->A.row(i).transpose();
@@ -200,6 +288,16 @@ void q_transpose_times_row(Workspace& ws, Index i, Vector& out) {
   // Row c of Qᵀ is column c of Q (contiguous); a's zero packets are skipped in every one.
   const Index paired = n - n % 2;
   Index c = 0;
+#ifdef CROWDWALK_LEXLS_AVX
+  // Eigen's packets two doubles (SSE2) and unfused: the AVX kernel's order; where its packets
+  // are four (-march=native with AVX), packet_dot4 is already four lanes wide.
+  if (avx && kPacket == 2 && kUnfusedMultiplyAdd && cpu_has_avx()) {
+    q_transpose_times_row_avx(ws.Q.data(), ws.Q.outerStride(), a, first, last, n, paired, out.data());
+    c = paired;
+  }
+#else
+  (void)avx;
+#endif
   for (; c + kBlockRows <= paired; c += kBlockRows) {
     const std::array<const double*, 4> columns{&ws.Q(0, c), &ws.Q(0, c + 1), &ws.Q(0, c + 2), &ws.Q(0, c + 3)};
     packet_dot4(columns, a, first, last, n, &out[c]);

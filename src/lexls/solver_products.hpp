@@ -32,8 +32,14 @@ void index_packets(Workspace& ws);
 // `out.head(count).noalias() = A.topRows(count) * v.head(n)`. v must be finite.
 void rows_times(Workspace& ws, Index count, const Vector& v, Vector& out);
 
-// out[0, n) = Q(0:n, 0:n)ᵀ a_i, bitwise Eigen's product of the transposed block with the row.
+// out[0, n) = Q(0:n, 0:n)ᵀ a_i, bitwise Eigen's product of the transposed block with the row:
+// with AVX where cpu_has_avx(), 16 columns of Q a step over a_i's nonzero packets, two columns a
+// 256-bit value (each half one column's SSE2 accumulator, as Eigen sums it), else four columns a
+// step with SSE2; the same bits (doc/solver.md, "Products over a row's nonzero packets").
 void q_transpose_times_row(Workspace& ws, Index i, Vector& out);
+// The same with the AVX kernel allowed where `avx` (taken where cpu_has_avx() too), the SSE2 one
+// otherwise (for the tests and the kernels' A/B).
+void q_transpose_times_row(Workspace& ws, Index i, Vector& out, bool avx);
 
 // out[first, count) of Q(0:n, 0:count)ᵀ v (v: n entries, Q finite), bitwise what Eigen's
 // `out.head(count).noalias() = Q.leftCols(count).topRows(n).transpose() * v.head(n)` puts there;

@@ -15,6 +15,7 @@
 #include "crowdwalk/core/random.hpp"
 #include "crowdwalk/lexls/hierarchy.hpp"
 #include "solver_products.hpp"
+#include "solver_simd.hpp"
 
 namespace crowdwalk::lexls {
 namespace {
@@ -140,23 +141,39 @@ TEST(LexlsSolverProducts, RowsTimesWithANonFiniteVectorIsEigens) {
   for (Index i = 0; i < 6; ++i) EXPECT_EQ(std::isnan(expected[i]), std::isnan(got[i])) << "row " << i;
 }
 
+// Both kernels (SSE2; AVX, two columns a 256-bit value, where the CPU has it) against Eigen's
+// product: n = 1 … 40 (every remainder of the AVX kernel's 16-column steps, with and without the
+// odd column), 58 and 131; rows with zero packets and −0s.
 TEST(LexlsSolverProducts, QTransposeTimesRowIsEigensProductBitForBit) {
-  Random rng(20261222);
-  for (const Index n : kSizes) {
-    for (const Index m : {Index{1}, Index{6}}) {
-      Fixture f(rng, n, m);
-      for (Index r = 0; r < n; ++r) {
-        for (Index c = 0; c < n; ++c) f.ws.Q(r, c) = spread(rng);
-      }
-      Vector expected(n), got(f.ws.cap_n);
-      for (Index i = 0; i < m; ++i) {
-        expected.noalias() = f.ws.Q.topLeftCorner(n, n).transpose() * f.h.A.row(i).transpose();
-        detail::q_transpose_times_row(f.ws, i, got);
-        for (Index c = 0; c < n; ++c) {
-          ASSERT_TRUE(same_bits(expected[c], got[c])) << "n " << n << ", row " << i << ", column " << c;
+  std::vector<Index> sizes{58, 131};
+  for (Index n = 1; n <= 40; ++n) sizes.push_back(n);
+  std::vector<bool> kernels{false};
+  if (detail::cpu_has_avx()) kernels.push_back(true);
+  for (const bool avx : kernels) {
+    Random rng(20261222);
+    Index order_sensitive = 0;  // columns where a plain left-to-right sum differs: the test can fail
+    for (const Index n : sizes) {
+      for (const Index m : {Index{1}, Index{6}}) {
+        Fixture f(rng, n, m);
+        for (Index r = 0; r < n; ++r) {
+          for (Index c = 0; c < n; ++c) f.ws.Q(r, c) = spread(rng);
+        }
+        Vector expected(n), got(f.ws.cap_n);
+        for (Index i = 0; i < m; ++i) {
+          expected.noalias() = f.ws.Q.topLeftCorner(n, n).transpose() * f.h.A.row(i).transpose();
+          got.setConstant(std::nan(""));
+          detail::q_transpose_times_row(f.ws, i, got, avx);
+          for (Index c = 0; c < n; ++c) {
+            ASSERT_TRUE(same_bits(expected[c], got[c]))
+                << (avx ? "AVX" : "SSE2") << ", n " << n << ", row " << i << ", column " << c;
+            double plain = 0.0;
+            for (Index j = 0; j < n; ++j) plain += f.ws.Q(j, c) * f.h.A(i, j);
+            order_sensitive += same_bits(plain, expected[c]) ? 0 : 1;
+          }
         }
       }
     }
+    EXPECT_GT(order_sensitive, 500) << (avx ? "AVX" : "SSE2");
   }
 }
 
