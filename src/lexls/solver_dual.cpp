@@ -10,6 +10,100 @@
 namespace crowdwalk::lexls::detail {
 namespace {
 
+using Pair = double __attribute__((vector_size(16)));  // two entries (SSE2)
+using Quad = double __attribute__((vector_size(32)));  // four entries (AVX)
+
+// One entry of elementwise's loop, on doubles or on V's (each lane the same operation; by
+// reference, so that no AVX value crosses a call's ABI).
+template <ElementwiseOp Op, typename T>
+[[gnu::always_inline]] inline void elementwise_entry(const T& a, const T& x, T& y) {
+  if constexpr (Op == ElementwiseOp::kAdd) {
+    y = y + a * x;
+  } else if constexpr (Op == ElementwiseOp::kSubtract) {
+    y = y - a * x;
+  } else {
+    y = x / a;
+  }
+}
+
+// a in every lane of a V.
+template <typename V>
+[[gnu::always_inline]] inline void broadcast(double a, V& va) {
+  for (std::size_t l = 0; l < sizeof(V) / sizeof(double); ++l) va[l] = a;
+}
+
+// Entries [i, i + lanes of V) of elementwise's loop, va = a in every lane (unaligned loads and
+// stores through locals).
+template <ElementwiseOp Op, typename V>
+[[gnu::always_inline]] inline void elementwise_step(const V& va, const double* x, double* y, Index i) {
+  V vx, vy;
+  std::memcpy(&vx, x + i, sizeof vx);
+  std::memcpy(&vy, y + i, sizeof vy);
+  elementwise_entry<Op>(va, vx, vy);
+  std::memcpy(y + i, &vy, sizeof vy);
+}
+
+// elementwise's loop by V's, then at most one pair (V a quad) and one entry. Inlined into each
+// instance below, so that it is compiled for the instance's instruction set.
+template <ElementwiseOp Op, typename V>
+[[gnu::always_inline]] inline void elementwise_by(double a, const double* x, double* y, Index len) {
+  constexpr Index kLanes = static_cast<Index>(sizeof(V) / sizeof(double));
+  V va;
+  broadcast(a, va);
+  Index i = 0;
+  for (; i + kLanes <= len; i += kLanes) elementwise_step<Op>(va, x, y, i);
+  if constexpr (kLanes > 2) {
+    if (i + 2 <= len) {
+      Pair pa;
+      broadcast(a, pa);
+      elementwise_step<Op>(pa, x, y, i);
+      i += 2;
+    }
+  }
+  if (i < len) elementwise_entry<Op>(a, x[i], y[i]);
+}
+
+}  // namespace
+
+template <ElementwiseOp Op>
+void elementwise_sse2(double a, const double* x, double* y, Index len) {
+  elementwise_by<Op, Pair>(a, x, y, len);
+}
+
+template <ElementwiseOp Op>
+void elementwise_avx(double a, const double* x, double* y, Index len) {
+#ifdef CROWDWALK_LEXLS_AVX
+  elementwise_by<Op, Quad>(a, x, y, len);
+#else
+  elementwise_sse2<Op>(a, x, y, len);
+#endif
+}
+
+template <ElementwiseOp Op>
+void elementwise_eigen(double a, const double* x, double* y, Index len) {
+  const Eigen::Map<const Vector> vx(x, len);
+  Eigen::Map<Vector> vy(y, len);
+  if constexpr (Op == ElementwiseOp::kAdd) {
+    vy += a * vx;
+  } else if constexpr (Op == ElementwiseOp::kSubtract) {
+    vy -= a * vx;
+  } else {
+    vy = vx / a;
+  }
+}
+
+template void elementwise_sse2<ElementwiseOp::kAdd>(double, const double*, double*, Index);
+template void elementwise_sse2<ElementwiseOp::kSubtract>(double, const double*, double*, Index);
+template void elementwise_sse2<ElementwiseOp::kDivide>(double, const double*, double*, Index);
+template void elementwise_avx<ElementwiseOp::kAdd>(double, const double*, double*, Index);
+template void elementwise_avx<ElementwiseOp::kSubtract>(double, const double*, double*, Index);
+template void elementwise_avx<ElementwiseOp::kDivide>(double, const double*, double*, Index);
+template void elementwise_eigen<ElementwiseOp::kAdd>(double, const double*, double*, Index);
+template void elementwise_eigen<ElementwiseOp::kSubtract>(double, const double*, double*, Index);
+template void elementwise_eigen<ElementwiseOp::kDivide>(double, const double*, double*, Index);
+
+namespace {
+
 // In-place Cholesky factorization G = L Lᵀ of the lower triangle of g (size × size), left
 // looking by columns (contiguous axpys; zero entries of L skipped, which matters for the
 // banded Gram matrices of a controller's tracking rows). Eigen's LLT runs its blocked variant
@@ -38,7 +132,7 @@ bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch, IndexRowM
     l = g.row(i).head(lead).transpose();
     for (Index p = 0; p < lead; ++p) {
       l[p] /= g(p, p);
-      if (l[p] != 0.0) l.segment(p + 1, lead - p - 1) -= l[p] * g.col(p).segment(p + 1, lead - p - 1);
+      if (l[p] != 0.0) elementwise<ElementwiseOp::kSubtract>(l[p], &g(p + 1, p), l.data() + p + 1, lead - p - 1);
     }
     g.row(i).head(lead) = l.transpose();
     Index count = 0;
@@ -51,13 +145,13 @@ bool cholesky_lower(Block& g, Index size, Index lead, Vector& scratch, IndexRowM
     const Index count = nz_count[static_cast<std::size_t>(j)];
     for (Index t = 0; t < count; ++t) {
       const Index p = nz(j, t);
-      col -= g(j, p) * g.col(p).segment(j, size - j);
+      elementwise<ElementwiseOp::kSubtract>(g(j, p), &g(j, p), col.data(), size - j);  // col −= L_jp L_{j:, p}
     }
     const double pivot = col[0];
     if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
     const double diag = std::sqrt(pivot);
     col[0] = diag;
-    col.tail(size - j - 1) /= diag;
+    elementwise<ElementwiseOp::kDivide>(diag, col.data() + 1, col.data() + 1, size - j - 1);
     const double* e = col.data();
     const Index len = size - j;
     for (Index r = next_nonzero(e, 1, len); r < len; r = next_nonzero(e, r + 1, len)) {
@@ -292,10 +386,10 @@ bool DualPath::dual_factor(Index begin) {
       for (Index t = 0; t < count; ++t) {
         const Index q = chol_lnz(i, t);
         const Index from = chol_jfirst[static_cast<std::size_t>(q)];
-        col.segment(from, q + 1 - from) -= l(i, q) * j.col(q).segment(from, q + 1 - from);
+        elementwise<ElementwiseOp::kSubtract>(l(i, q), &j(from, q), &j(from, i), q + 1 - from);
       }
       kept_first = first;
-      col.segment(first, i + 1 - first) /= l(i, i);
+      elementwise<ElementwiseOp::kDivide>(l(i, i), &j(first, i), &j(first, i), i + 1 - first);
       // J₀ by rows: its column i
       chol_jr.col(i).segment(from_row, i + 1 - from_row) = col.segment(from_row, i + 1 - from_row);
     }
@@ -610,7 +704,7 @@ DualPath::Split DualPath::dual_project(Index p, double sign) {
     const double* a = ws.h->A.row(p).data();  // row-major: contiguous
     for (Index c = next_nonzero(a, 0, ws.n); c < ws.n; c = next_nonzero(a, c + 1, ws.n)) {
       const Index len = chol_jlast[static_cast<std::size_t>(c)] + 1 - c;
-      u.segment(c, len) += (sign * a[c]) * chol_jr.row(c).segment(c, len).transpose();
+      elementwise<ElementwiseOp::kAdd>(sign * a[c], chol_jr.row(c).data() + c, u.data() + c, len);
       lo = std::min(lo, c);
       hi = std::max(hi, c + len - 1);
     }
@@ -658,7 +752,7 @@ bool DualPath::dual_dependent(const Split& split) const {
 bool DualPath::dual_append(Index i, const Split& split) {
   if (dual_dependent(split)) return false;
   const double rho = split.free_norm;
-  ws.Q.col(ws.k).head(ws.n) = dual_u.head(ws.n) / rho;
+  elementwise<ElementwiseOp::kDivide>(rho, dual_u.data(), ws.Q.col(ws.k).data(), ws.n);  // ũ⊥ / ‖ũ⊥‖
   ws.T.col(ws.k).head(ws.k) = ws.w.head(ws.k);
   ws.T(ws.k, ws.k) = rho;
   ws.active_row[static_cast<std::size_t>(ws.k)] = i;
@@ -832,9 +926,9 @@ bool DualPath::dual_add(Index p, double sign, double bound) {
     if (!std::isfinite(t)) return false;  // nothing gives way: inconsistent
     if (!dependent) {  // z = J₂ J₂ᵀ n = L⁻ᵀ (ũ − Q̂₁ Q̂₁ᵀ ũ) = J₀ dual_u
       to_x(dual_u.head(ws.n), ws.dx.head(ws.n));
-      ws.x.head(ws.n) += t * ws.dx.head(ws.n);
+      elementwise<ElementwiseOp::kAdd>(t, ws.dx.data(), ws.x.data(), ws.n);  // x += t z
     }
-    dual_lambda.head(ws.k) -= t * dual_r.head(ws.k);
+    elementwise<ElementwiseOp::kSubtract>(t, dual_r.data(), dual_lambda.data(), ws.k);  // λ −= t r
     lambda_p += t;
     ++ws.info.iterations;
     if (t_full <= t_partial) {
@@ -892,7 +986,7 @@ bool DualPath::dual_refine(Index top_end) {
     for (Index c = 0; c < ws.k; ++c) {
       const Index row = ws.active_row[static_cast<std::size_t>(c)];
       const double sgn = dual_sign(c);
-      if (step == 0) ws.g.head(ws.n) += (sgn * dual_lambda[c]) * ws.h->A.row(row).transpose();
+      if (step == 0) elementwise<ElementwiseOp::kAdd>(sgn * dual_lambda[c], ws.h->A.row(row).data(), ws.g.data(), ws.n);
       ws.mu[c] = dual_bound(c) - sgn * ws.row_dot(row, ws.x);
     }
     ws.T.topLeftCorner(ws.k, ws.k).transpose().triangularView<Eigen::Lower>().solveInPlace(ws.mu.head(ws.k));

@@ -9,11 +9,48 @@
 #include <span>
 
 #include "solver_products.hpp"
+#include "solver_simd.hpp"
 #include "solver_workspace.hpp"
 
 namespace crowdwalk::lexls::detail {
 
 using IndexRowMatrix = Eigen::Matrix<Index, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The dual path's element-wise loops (the axpys of ũ = J₀ᵀ n, of J₀'s and L's columns and of the
+// refinement's r₁; the divisions of those columns and of Q̂₁'s new column): for i in [0, len)
+//   kAdd:      y_i ← y_i + a x_i      (Eigen's `y += a * x`)
+//   kSubtract: y_i ← y_i − a x_i      (Eigen's `y -= a * x`)
+//   kDivide:   y_i ← x_i / a          (Eigen's `y = x / a`, x = y allowed)
+// each entry by the scalar IEEE multiplication then addition or subtraction (or the one
+// division), nothing fused: Eigen's SSE2 packets do the same operations, so any SIMD width gives
+// the scalar loop's bits. Four entries a SIMD value with AVX where the CPU has it
+// (cpu_has_avx(), solver_simd.hpp: elementwise_avx), else two (SSE2, the x86-64 baseline:
+// elementwise_sse2); Eigen's own expression where products and sums may be fused
+// (!kUnfusedMultiplyAdd). x and y do not overlap unless x = y.
+enum class ElementwiseOp { kAdd, kSubtract, kDivide };
+// The two instances (kUnfusedMultiplyAdd; the tests call both): the AVX one only where
+// cpu_has_avx() (the target attribute on the declaration: GCC does not take it from a template's
+// definition alone).
+template <ElementwiseOp Op>
+void elementwise_sse2(double a, const double* x, double* y, Index len);
+template <ElementwiseOp Op>
+#ifdef CROWDWALK_LEXLS_AVX
+[[gnu::target("avx")]]
+#endif
+void elementwise_avx(double a, const double* x, double* y, Index len);
+// Eigen's expression (!kUnfusedMultiplyAdd).
+template <ElementwiseOp Op>
+void elementwise_eigen(double a, const double* x, double* y, Index len);
+template <ElementwiseOp Op>
+inline void elementwise(double a, const double* x, double* y, Index len) {
+  if constexpr (!kUnfusedMultiplyAdd) {
+    elementwise_eigen<Op>(a, x, y, len);
+  } else if (cpu_has_avx()) {
+    elementwise_avx<Op>(a, x, y, len);
+  } else {
+    elementwise_sse2<Op>(a, x, y, len);
+  }
+}
 
 class DualPath {
  public:

@@ -17,6 +17,8 @@
 #include "crowdwalk/lexls/solver.hpp"
 #include "oracle.hpp"
 #include "random_hierarchy.hpp"
+#include "solver_dual.hpp"
+#include "solver_simd.hpp"
 #include "test_solver_checks.hpp"
 
 namespace crowdwalk::lexls {
@@ -822,6 +824,108 @@ TEST(LexlsSolverDual, HandSolvedCasesTakeTheExpectedBranch) {
       EXPECT_NEAR(ref.x[k], c.x[static_cast<std::size_t>(k)], 1e-9) << "x[" << k << "], level by level";
     }
   }
+}
+
+// The dual path's element-wise kernel (detail::elementwise: y += a x, y −= a x, y = x / a) against
+// the scalar loop and against the Eigen expressions it replaced, bit for bit, for each instance
+// (SSE2, AVX where the CPU has it, the dispatch): every length 0–67 (every remainder of the 4-,
+// 2- and 1-entry steps), x and y at every offset mod 4 (unaligned), y = x for the division (in
+// place, as J₀'s columns), planted ±0, ±inf and NaN-free magnitudes 2^-40..2^40 (so that a fused
+// or reordered operation shows in the last bits), and the entries around [0, len) left as they were.
+enum class ElementwiseKernel { kSse2, kAvx, kDispatch };
+
+bool same_double_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+double planted_entry(Random& rng) {
+  const double u = rng.uniform();
+  if (u < 0.08) return 0.0;
+  if (u < 0.16) return -0.0;
+  if (u < 0.18) return u < 0.17 ? INFINITY : -INFINITY;
+  return (rng.uniform() < 0.5 ? -1.0 : 1.0) * std::ldexp(1.0 + rng.uniform(), static_cast<int>(rng.uniform(-40.0, 40.0)));
+}
+
+template <detail::ElementwiseOp Op>
+void run_elementwise(ElementwiseKernel kernel, double a, const double* x, double* y, Index len) {
+  if (kernel == ElementwiseKernel::kSse2) detail::elementwise_sse2<Op>(a, x, y, len);
+  if (kernel == ElementwiseKernel::kAvx) detail::elementwise_avx<Op>(a, x, y, len);
+  if (kernel == ElementwiseKernel::kDispatch) detail::elementwise<Op>(a, x, y, len);
+}
+
+// Returns the entries whose result differs from the other order of the operation (a x + y
+// computed as a (x + y / a), say, for the add): the check's power; −1 at the first mismatch.
+template <detail::ElementwiseOp Op>
+Index check_elementwise(ElementwiseKernel kernel, Random& rng) {
+  using Op_ = detail::ElementwiseOp;
+  Index sensitive = 0;
+  for (Index len = 0; len <= 67; ++len) {
+    for (Index xoff = 0; xoff < 4; ++xoff) {
+      for (Index yoff = 0; yoff < 4; ++yoff) {
+        const bool in_place = Op == Op_::kDivide && xoff == yoff;
+        std::vector<double> xs(static_cast<std::size_t>(len + 8)), ys(xs.size());
+        for (auto& v : xs) v = planted_entry(rng);
+        for (auto& v : ys) v = planted_entry(rng);
+        double a = planted_entry(rng);
+        if (!std::isfinite(a) || a == 0.0) a = 0.7 + rng.uniform();
+        if (in_place) ys = xs;
+        const double* x = (in_place ? ys.data() : xs.data()) + xoff;
+        std::vector<double> expected = ys, eigen = ys, got = ys;
+        for (Index i = 0; i < len; ++i) {
+          double& e = expected[static_cast<std::size_t>(yoff + i)];
+          const double xi = in_place ? e : x[i];
+          if constexpr (Op == Op_::kAdd) e = e + a * xi;
+          if constexpr (Op == Op_::kSubtract) e = e - a * xi;
+          if constexpr (Op == Op_::kDivide) e = xi / a;
+        }
+        {
+          const double* ex = in_place ? eigen.data() + xoff : x;
+          Eigen::Map<Vector> ey(eigen.data() + yoff, len);
+          if constexpr (Op == Op_::kAdd) ey += a * Eigen::Map<const Vector>(ex, len);
+          if constexpr (Op == Op_::kSubtract) ey -= a * Eigen::Map<const Vector>(ex, len);
+          if constexpr (Op == Op_::kDivide) ey = Eigen::Map<const Vector>(ex, len) / a;
+        }
+        run_elementwise<Op>(kernel, a, in_place ? got.data() + xoff : x, got.data() + yoff, len);
+        for (std::size_t i = 0; i < got.size(); ++i) {
+          EXPECT_TRUE(same_double_bits(expected[i], got[i]) && same_double_bits(eigen[i], got[i]))
+              << "length " << len << ", offsets " << xoff << "/" << yoff << ", entry " << i << ": " << expected[i]
+              << " (scalar), " << eigen[i] << " (Eigen), " << got[i];
+          if (!same_double_bits(expected[i], got[i]) || !same_double_bits(eigen[i], got[i])) return -1;
+        }
+        for (Index i = 0; i < len; ++i) {
+          const double yi = ys[static_cast<std::size_t>(yoff + i)], xi = in_place ? yi : x[i];
+          double other = 0.0;
+          if constexpr (Op == Op_::kAdd) other = a * (xi + yi / a);
+          if constexpr (Op == Op_::kSubtract) other = -a * (xi - yi / a);
+          if constexpr (Op == Op_::kDivide) other = xi * (1.0 / a);
+          sensitive += same_double_bits(other, expected[static_cast<std::size_t>(yoff + i)]) ? 0 : 1;
+        }
+      }
+    }
+  }
+  return sensitive;
+}
+
+void check_elementwise_kernel(ElementwiseKernel kernel) {
+  Random rng(kernel == ElementwiseKernel::kAvx ? 20261222 : 20261223);
+  using Op_ = detail::ElementwiseOp;
+  const Index add = check_elementwise<Op_::kAdd>(kernel, rng);
+  const Index subtract = check_elementwise<Op_::kSubtract>(kernel, rng);
+  const Index divide = check_elementwise<Op_::kDivide>(kernel, rng);
+  ASSERT_GE(add, 0);
+  ASSERT_GE(subtract, 0);
+  ASSERT_GE(divide, 0);
+  EXPECT_GT(add, 5000);
+  EXPECT_GT(subtract, 5000);
+  EXPECT_GT(divide, 2000);
+}
+
+TEST(LexlsSolverDual, ElementwiseKernelIsTheScalarLoopBitForBit) {
+  check_elementwise_kernel(ElementwiseKernel::kSse2);
+  check_elementwise_kernel(ElementwiseKernel::kDispatch);
+}
+
+TEST(LexlsSolverDual, AvxElementwiseKernelIsTheScalarLoopBitForBit) {
+  if (!detail::cpu_has_avx()) GTEST_SKIP() << "this CPU has no AVX: the dual path's loops use SSE2 only";
+  check_elementwise_kernel(ElementwiseKernel::kAvx);
 }
 
 }  // namespace

@@ -1,0 +1,27 @@
+// The one owner of the solver's run-time choice of SIMD width: whether this CPU (and its operating
+// system) runs AVX. The kernels that use it (rotate_q_chain, colmajor_times) are element-wise: each
+// lane does the scalar IEEE multiplications and additions in the scalar code's order, and AVX has
+// no FMA, so nothing can be contracted: four lanes give the bits of two (SSE2, the x86-64
+// baseline) and of one. A kernel compiled for AVX is a function with [[gnu::target("avx")]],
+// called only where cpu_has_avx() is true.
+#pragma once
+
+namespace crowdwalk::lexls::detail {
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define CROWDWALK_LEXLS_AVX 1
+// True when this CPU runs AVX (__builtin_cpu_supports: the CPUID flag and the OS's saving of the
+// YMM state), found at the first call (a function-local static: no order of static initializers
+// to depend on).
+inline bool cpu_has_avx() {
+  static const bool has = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx") != 0;
+  }();
+  return has;
+}
+#else
+inline bool cpu_has_avx() { return false; }
+#endif
+
+}  // namespace crowdwalk::lexls::detail
