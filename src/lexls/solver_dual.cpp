@@ -10,9 +10,6 @@
 namespace crowdwalk::lexls::detail {
 namespace {
 
-using Pair = double __attribute__((vector_size(16)));  // two entries (SSE2)
-using Quad = double __attribute__((vector_size(32)));  // four entries (AVX)
-
 // One entry of elementwise's loop, on doubles or on V's (each lane the same operation; by
 // reference, so that no AVX value crosses a call's ABI).
 template <ElementwiseOp Op, typename T>

@@ -20,6 +20,10 @@ inline bool cpu_has_avx() {
   }();
   return has;
 }
+// Four doubles as one SIMD value (GCC/Clang vector extension, as Pair in solver_workspace.hpp:
+// each lane the scalar IEEE operation), for code inlined into an AVX function only (a Quad passed
+// to or returned from a function compiled without AVX changes the ABI).
+using Quad = double __attribute__((vector_size(32)));
 #else
 inline bool cpu_has_avx() { return false; }
 #endif
