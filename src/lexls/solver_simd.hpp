@@ -1,8 +1,8 @@
 // The one owner of the solver's run-time choice of SIMD width: whether this CPU (and its operating
-// system) runs AVX. The kernels that use it (rotate_q_chain, colmajor_times) are element-wise: each
-// lane does the scalar IEEE multiplications and additions in the scalar code's order, and AVX has
-// no FMA, so nothing can be contracted: four lanes give the bits of two (SSE2, the x86-64
-// baseline) and of one. A kernel compiled for AVX is a function with [[gnu::target("avx")]],
+// system) runs AVX. The kernels that use it (rotate_q_chain, colmajor_times, the dual path's
+// elementwise) are element-wise: each lane does the scalar IEEE multiplications and additions in
+// the scalar code's order, and AVX has no FMA, so nothing can be contracted: four lanes give the
+// bits of two (SSE2, the x86-64 baseline) and of one. A kernel compiled for AVX is a function with [[gnu::target("avx")]],
 // called only where cpu_has_avx() is true.
 #pragma once
 

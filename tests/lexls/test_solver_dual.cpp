@@ -919,13 +919,12 @@ void check_elementwise_kernel(ElementwiseKernel kernel) {
 }
 
 TEST(LexlsSolverDual, ElementwiseKernelIsTheScalarLoopBitForBit) {
-  check_elementwise_kernel(ElementwiseKernel::kSse2);
-  check_elementwise_kernel(ElementwiseKernel::kDispatch);
-}
-
-TEST(LexlsSolverDual, AvxElementwiseKernelIsTheScalarLoopBitForBit) {
-  if (!detail::cpu_has_avx()) GTEST_SKIP() << "this CPU has no AVX: the dual path's loops use SSE2 only";
-  check_elementwise_kernel(ElementwiseKernel::kAvx);
+  // The AVX instance where this CPU runs it (on another, the dispatch takes SSE2 only).
+  for (const ElementwiseKernel kernel : {ElementwiseKernel::kSse2, ElementwiseKernel::kAvx, ElementwiseKernel::kDispatch}) {
+    if (kernel == ElementwiseKernel::kAvx && !detail::cpu_has_avx()) continue;
+    SCOPED_TRACE(kernel == ElementwiseKernel::kSse2 ? "SSE2" : (kernel == ElementwiseKernel::kAvx ? "AVX" : "dispatch"));
+    check_elementwise_kernel(kernel);
+  }
 }
 
 }  // namespace
