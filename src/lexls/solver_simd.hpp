@@ -2,7 +2,8 @@
 // system) runs AVX. The kernels that use it (rotate_q_chain, colmajor_times, the dual path's
 // elementwise) are element-wise: each lane does the scalar IEEE multiplications and additions in
 // the scalar code's order, and AVX has no FMA, so nothing can be contracted: four lanes give the
-// bits of two (SSE2, the x86-64 baseline) and of one. A kernel compiled for AVX is a function with [[gnu::target("avx")]],
+// bits of two (SSE2, the x86-64 baseline) and of one. q_transpose_times_row's AVX kernel holds
+// the SSE2 kernel's accumulator lanes, two columns a value, and sums them as Eigen's predux. A kernel compiled for AVX is a function with [[gnu::target("avx")]],
 // called only where cpu_has_avx() is true.
 #pragma once
 
