@@ -450,13 +450,16 @@ void check_colmajor_times_sizes(Kernel kernel) {
   EXPECT_GT(order_sensitive, 10000);
 }
 
+// The instances only where colmajor_times uses them: where products and sums may be fused
+// (-march=native on an FMA machine) it is Eigen's own product, and the dispatch is checked alone.
 TEST(LexlsSolverProducts, ColMajorTimesIsEigensProductBitForBit) {
-  check_colmajor_times_sizes(Kernel::kSse2);
+  if (detail::kUnfusedMultiplyAdd) check_colmajor_times_sizes(Kernel::kSse2);
   check_colmajor_times_sizes(Kernel::kDispatch);
 }
 
 TEST(LexlsSolverProducts, AvxColMajorTimesIsEigensProductBitForBit) {
   if (!detail::cpu_has_avx()) GTEST_SKIP() << "this CPU has no AVX: colmajor_times uses SSE2 only";
+  if (!detail::kUnfusedMultiplyAdd) GTEST_SKIP() << "a fused build: colmajor_times is Eigen's own product";
   check_colmajor_times_sizes(Kernel::kAvx);
 }
 
