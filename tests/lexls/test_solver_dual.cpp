@@ -884,11 +884,14 @@ Index check_elementwise(ElementwiseKernel kernel, Random& rng) {
           if constexpr (Op == Op_::kDivide) ey = Eigen::Map<const Vector>(ex, len) / a;
         }
         run_elementwise<Op>(kernel, a, in_place ? got.data() + xoff : x, got.data() + yoff, len);
+        // Where products and sums may be fused, the scalar loop here may be contracted: Eigen's
+        // expression alone (the dispatch's then).
+        const bool scalar_too = detail::kUnfusedMultiplyAdd;
         for (std::size_t i = 0; i < got.size(); ++i) {
-          EXPECT_TRUE(same_double_bits(expected[i], got[i]) && same_double_bits(eigen[i], got[i]))
-              << "length " << len << ", offsets " << xoff << "/" << yoff << ", entry " << i << ": " << expected[i]
-              << " (scalar), " << eigen[i] << " (Eigen), " << got[i];
-          if (!same_double_bits(expected[i], got[i]) || !same_double_bits(eigen[i], got[i])) return -1;
+          const bool same = (!scalar_too || same_double_bits(expected[i], got[i])) && same_double_bits(eigen[i], got[i]);
+          EXPECT_TRUE(same) << "length " << len << ", offsets " << xoff << "/" << yoff << ", entry " << i << ": "
+                            << expected[i] << " (scalar), " << eigen[i] << " (Eigen), " << got[i];
+          if (!same) return -1;
         }
         for (Index i = 0; i < len; ++i) {
           const double yi = ys[static_cast<std::size_t>(yoff + i)], xi = in_place ? yi : x[i];
@@ -913,15 +916,19 @@ void check_elementwise_kernel(ElementwiseKernel kernel) {
   ASSERT_GE(add, 0);
   ASSERT_GE(subtract, 0);
   ASSERT_GE(divide, 0);
+  if (!detail::kUnfusedMultiplyAdd) return;
   EXPECT_GT(add, 5000);
   EXPECT_GT(subtract, 5000);
   EXPECT_GT(divide, 2000);
 }
 
 TEST(LexlsSolverDual, ElementwiseKernelIsTheScalarLoopBitForBit) {
-  // The AVX instance where this CPU runs it (on another, the dispatch takes SSE2 only).
+  // The AVX instance where this CPU runs it (on another, the dispatch takes SSE2 only); the
+  // instances only where elementwise uses them: where products and sums may be fused
+  // (-march=native on an FMA machine) it is Eigen's expression, and the dispatch is checked alone.
   for (const ElementwiseKernel kernel : {ElementwiseKernel::kSse2, ElementwiseKernel::kAvx, ElementwiseKernel::kDispatch}) {
     if (kernel == ElementwiseKernel::kAvx && !detail::cpu_has_avx()) continue;
+    if (kernel != ElementwiseKernel::kDispatch && !detail::kUnfusedMultiplyAdd) continue;
     SCOPED_TRACE(kernel == ElementwiseKernel::kSse2 ? "SSE2" : (kernel == ElementwiseKernel::kAvx ? "AVX" : "dispatch"));
     check_elementwise_kernel(kernel);
   }
