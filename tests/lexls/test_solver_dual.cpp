@@ -287,6 +287,10 @@ TEST(LexlsSolverDual, WarmStartsGiveTheColdOptimum) {
 // budget it ran into the iteration limit) gives up after 2 (m + n) iterations and restarts cold:
 // solved, with the cold solve's optimum.
 TEST(LexlsSolverDual, AStalledWarmStartRestartsCold) {
+  if (!detail::kUnfusedMultiplyAdd) {
+    GTEST_SKIP() << "a fused build (CROWDWALK_NATIVE on an FMA machine): the planted stall is the default build's "
+                    "rounding (seed 39 of the warm-start family)";
+  }
   Random rng(derive_seed(kWarmStream, 39));
   const Hierarchy h = family(rng, /*feasible=*/false, /*small=*/false);
   const Index m = h.num_rows();

@@ -16,6 +16,7 @@
 #include "crowdwalk/core/random.hpp"
 #include "crowdwalk/lexls/settings.hpp"
 #include "solver_factor.hpp"
+#include "solver_products.hpp"
 
 namespace crowdwalk::lexls {
 namespace {
@@ -93,6 +94,10 @@ void fill_level_rows(Random& rng, Matrix& m, Index rows, Index cols) {
 }
 
 TEST(LexlsSolverFactor, LeadingGramBlocksAreTheWholeRankUpdatesBitForBit) {
+  if (!detail::kUnfusedMultiplyAdd) {
+    GTEST_SKIP() << "a fused build (CROWDWALK_NATIVE on an FMA machine): Eigen's rank update rounds its blocks "
+                    "by their place there, and gram_leading_blocks_reject's verdict is its leading blocks' own";
+  }
   constexpr double kEps = 1e-8;
   Random rng(20261222);
   Index checked = 0;
@@ -127,6 +132,10 @@ TEST(LexlsSolverFactor, LeadingGramBlocksAreTheWholeRankUpdatesBitForBit) {
 // The blocked factorization's leading c × c part (c a multiple of the block) from G(0:c, 0:c)
 // alone is the whole factorization's, bit for bit.
 TEST(LexlsSolverFactor, LeadingBlocksOfTheBlockedLltAreTheSameFromTheirOwnGram) {
+  if (!detail::kUnfusedMultiplyAdd) {
+    GTEST_SKIP() << "a fused build (CROWDWALK_NATIVE on an FMA machine): Eigen's blocked LLT rounds its blocks "
+                    "by their place there, and gram_leading_blocks_reject's verdict is its leading blocks' own";
+  }
   Random rng(20261226);
   Index checked = 0;
   for (Index size = 32; size <= 160; size += (size < 96 ? 1 : 16)) {

@@ -227,6 +227,10 @@ TEST(LexlsSolverProducts, StartIndexesANewHierarchy) {
 // neighbours) between runs of general rows of every length, split at every [begin, end), against
 // Eigen's product of the whole rows.
 TEST(LexlsSolverProducts, BlocksTimesIsEigensProductBitForBit) {
+  if (!detail::kUnfusedMultiplyAdd) {
+    GTEST_SKIP() << "a fused build (CROWDWALK_NATIVE on an FMA machine): Eigen's row-major product finishes its "
+                    "last rows by half packets there, so a row's bits move with its block (solver_products.hpp)";
+  }
   Random rng(20261222);
   Index single = 0;
   for (const Index n : kSizes) {
