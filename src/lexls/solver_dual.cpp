@@ -23,21 +23,14 @@ template <ElementwiseOp Op, typename T>
   }
 }
 
-// a in every lane of a V.
-template <typename V>
-[[gnu::always_inline]] inline void broadcast(double a, V& va) {
-  for (std::size_t l = 0; l < sizeof(V) / sizeof(double); ++l) va[l] = a;
-}
-
-// Entries [i, i + lanes of V) of elementwise's loop, va = a in every lane (unaligned loads and
-// stores through locals).
+// Entries [i, i + lanes of V) of elementwise's loop, va = a in every lane.
 template <ElementwiseOp Op, typename V>
 [[gnu::always_inline]] inline void elementwise_step(const V& va, const double* x, double* y, Index i) {
   V vx, vy;
-  std::memcpy(&vx, x + i, sizeof vx);
-  std::memcpy(&vy, y + i, sizeof vy);
+  load_vector(x + i, vx);
+  load_vector(y + i, vy);
   elementwise_entry<Op>(va, vx, vy);
-  std::memcpy(y + i, &vy, sizeof vy);
+  store_vector(y + i, vy);
 }
 
 // elementwise's loop by V's, then at most one pair (V a quad) and one entry. Inlined into each

@@ -1,8 +1,6 @@
 // The hard set (doc/solver.md, "Factorization updates"): rows joining and leaving Y, T.
 #include "solver_hard_set.hpp"
 
-#include <cstring>
-
 #include "solver_factor.hpp"
 #include "solver_products.hpp"
 #include "solver_simd.hpp"
@@ -47,54 +45,42 @@ namespace {
 template <typename V, Index Vectors, bool BottomUp>
 [[gnu::always_inline]] inline void rotate_q_rows(double* q, Index ld, const QRotation* chain, Index count, Index row0) {
   constexpr Index kLanes = static_cast<Index>(sizeof(V) / sizeof(double));
-  // Unaligned loads and stores of one V (through a local, so that carry stays in registers).
-  const auto load = [](const double* p, V& out) {
-    V v;
-    std::memcpy(&v, p, sizeof v);
-    out = v;
-  };
-  const auto store = [](double* p, const V& in) {
-    const V v = in;
-    std::memcpy(p, &v, sizeof v);
-  };
   V carry[Vectors];
   Index carry_col = BottomUp ? chain[0].a + 1 : chain[0].a;
-  for (Index r = 0; r < Vectors; ++r) load(q + carry_col * ld + row0 + kLanes * r, carry[r]);
+  for (Index r = 0; r < Vectors; ++r) load_vector(q + carry_col * ld + row0 + kLanes * r, carry[r]);
   for (Index t = 0; t < count; ++t) {
     const Index a = chain[t].a;
     V c, s, minus_s;  // the rotation's c, s and −s in every lane
-    for (Index l = 0; l < kLanes; ++l) {
-      c[l] = chain[t].gv.c;
-      s[l] = chain[t].gv.s;
-      minus_s[l] = -chain[t].gv.s;
-    }
+    broadcast(chain[t].gv.c, c);
+    broadcast(chain[t].gv.s, s);
+    broadcast(-chain[t].gv.s, minus_s);
     double* qa = q + a * ld + row0;
     double* qb = qa + ld;
     if (BottomUp) {
       if (a + 1 != carry_col) {
-        for (Index r = 0; r < Vectors; ++r) store(q + carry_col * ld + row0 + kLanes * r, carry[r]);
-        for (Index r = 0; r < Vectors; ++r) load(qb + kLanes * r, carry[r]);
+        for (Index r = 0; r < Vectors; ++r) store_vector(q + carry_col * ld + row0 + kLanes * r, carry[r]);
+        for (Index r = 0; r < Vectors; ++r) load_vector(qb + kLanes * r, carry[r]);
       }
       for (Index r = 0; r < Vectors; ++r) {
         V u;
-        load(qa + kLanes * r, u);
+        load_vector(qa + kLanes * r, u);
         const V v = carry[r];
-        store(qb + kLanes * r, minus_s * u + c * v);
+        store_vector(qb + kLanes * r, minus_s * u + c * v);
         carry[r] = c * u + s * v;
       }
       carry_col = a;
     } else {
       for (Index r = 0; r < Vectors; ++r) {
         V v;
-        load(qb + kLanes * r, v);
+        load_vector(qb + kLanes * r, v);
         const V u = carry[r];
-        store(qa + kLanes * r, c * u + s * v);
+        store_vector(qa + kLanes * r, c * u + s * v);
         carry[r] = minus_s * u + c * v;
       }
       carry_col = a + 1;
     }
   }
-  for (Index r = 0; r < Vectors; ++r) store(q + carry_col * ld + row0 + kLanes * r, carry[r]);
+  for (Index r = 0; r < Vectors; ++r) store_vector(q + carry_col * ld + row0 + kLanes * r, carry[r]);
 }
 
 // Quad (four rows, AVX): solver_simd.hpp; Pair (two rows, SSE2): solver_workspace.hpp.

@@ -408,7 +408,7 @@ template <typename V, Index Vectors>
                                                  Index row0, Index block_cols) {
   constexpr Index kLanes = static_cast<Index>(sizeof(V) / sizeof(double));
   V va;  // α in every lane
-  for (Index l = 0; l < kLanes; ++l) va[l] = alpha;
+  broadcast(alpha, va);
   for (Index j2 = 0; j2 < a.cols; j2 += block_cols) {
     const Index jend = std::min(j2 + block_cols, a.cols);
     V c[Vectors];
@@ -416,18 +416,18 @@ template <typename V, Index Vectors>
     const double* col = a.data + j2 * a.stride + row0;
     for (Index j = j2; j < jend; ++j, col += a.stride) {
       V b;  // x_j in every lane
-      for (Index l = 0; l < kLanes; ++l) b[l] = x[j];
+      broadcast(x[j], b);
       for (Index r = 0; r < Vectors; ++r) {
-        V e;  // unaligned loads and stores through locals (memcpy), so that c stays in registers
-        std::memcpy(&e, col + kLanes * r, sizeof e);
+        V e;
+        load_vector(col + kLanes * r, e);
         c[r] = e * b + c[r];
       }
     }
     for (Index r = 0; r < Vectors; ++r) {
       V o;
-      std::memcpy(&o, out + row0 + kLanes * r, sizeof o);
+      load_vector(out + row0 + kLanes * r, o);
       o = c[r] * va + o;
-      std::memcpy(out + row0 + kLanes * r, &o, sizeof o);
+      store_vector(out + row0 + kLanes * r, o);
     }
   }
 }

@@ -7,7 +7,30 @@
 // called only where cpu_has_avx() is true.
 #pragma once
 
+#include <cstddef>
+#include <cstring>
+
 namespace crowdwalk::lexls::detail {
+
+// A SIMD value V (Pair, Quad: a GCC/Clang vector of doubles) loaded from and stored to unaligned
+// memory, and a double in every lane: the one way the kernels that use them move their values.
+// Through locals and by reference, so that the kernel's values stay in registers and no AVX value
+// crosses a call's ABI; always inlined, so that they are compiled for the caller's instruction set.
+template <typename V>
+[[gnu::always_inline]] inline void load_vector(const double* p, V& out) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  out = v;
+}
+template <typename V>
+[[gnu::always_inline]] inline void store_vector(double* p, const V& in) {
+  const V v = in;
+  std::memcpy(p, &v, sizeof v);
+}
+template <typename V>
+[[gnu::always_inline]] inline void broadcast(double a, V& out) {
+  for (std::size_t l = 0; l < sizeof(V) / sizeof(double); ++l) out[l] = a;
+}
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define CROWDWALK_LEXLS_AVX 1
